@@ -1,0 +1,20 @@
+add_library(ogl_common STATIC
+  args.cpp
+  resources.cpp
+  context_headless.cpp
+  context_egl.cpp
+  context_osmesa.cpp
+  context_window.cpp
+  gldebug.cpp
+  app.cpp
+  shader.cpp
+  image.cpp
+  stb_impl.cpp
+)
+target_include_directories(ogl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
+target_include_directories(ogl_common SYSTEM PUBLIC ${STB_INCLUDE_DIR})
+target_compile_options(ogl_common PRIVATE ${OGL_WARNINGS})
+target_link_libraries(ogl_common PUBLIC
+  GLEW::GLEW OpenGL::GL OpenGL::EGL glfw glm::glm PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+# glXGetProcAddressARB in context_osmesa.cpp must reach libGLEW from the executable.
+target_link_options(ogl_common INTERFACE "LINKER:--export-dynamic-symbol=glXGetProcAddressARB")

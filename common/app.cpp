@@ -1,0 +1,186 @@
+#include "app.hpp"
+
+#include <GL/glew.h>
+#include <GLFW/glfw3.h>  // key codes only
+
+#include <chrono>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <sys/stat.h>
+
+#include "context.hpp"
+#include "gldebug.hpp"
+#include "image.hpp"
+#include "resources.hpp"
+
+namespace ogl {
+
+static double clockSeconds() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+static bool haveDisplay() {
+    const char* x = std::getenv("DISPLAY");
+    const char* w = std::getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (w && *w);
+}
+
+App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, const char* lessonDir)
+    : title_(std::move(title)) {
+    name_ = argc > 0 ? argv[0] : "lesson";
+    if (size_t slash = name_.rfind('/'); slash != std::string::npos) name_ = name_.substr(slash + 1);
+
+    std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
+    ParseResult parsed = parseArgs(args, knobs, haveDisplay());
+    if (!parsed.ok) {
+        std::fprintf(stderr, "%s: %s\n\n%s", name_.c_str(), parsed.error.c_str(),
+                     usage(name_, title_, knobs).c_str());
+        exitCode_ = 2;
+        return;
+    }
+    options_ = parsed.options;
+    if (options_.help) {
+        std::printf("%s", usage(name_, title_, knobs).c_str());
+        return;
+    }
+    struct stat st;
+    if (!options_.assets.empty() && (stat(options_.assets.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))) {
+        std::fprintf(stderr, "%s: --assets %s: not a folder\n", name_.c_str(), options_.assets.c_str());
+        exitCode_ = 2;
+        return;
+    }
+    if (options_.backend == Backend::OSMesa) {
+        std::string error;
+        if (!prepareOSMesaProcess(argv, error)) {  // returns here only after the re-exec, or on failure
+            fail(error);
+            return;
+        }
+    }
+    setResourceDirs(lessonResourceDirs(options_.assets, lessonDir ? lessonDir : ""));
+
+    bool window = options_.backend == Backend::Window;
+    ContextConfig config;
+    config.backend = options_.backend;
+    config.gpu = options_.gpu;
+    config.software = options_.software;
+    config.verbose = options_.verbose;
+    config.width = options_.width;
+    config.height = options_.height;
+    config.samples = options_.msaa >= 0 ? options_.msaa : (window ? 4 : 0);
+    config.title = title_;
+    std::string error;
+    context_ = createContext(config, error);
+    if (!context_) {
+        fail(error);
+        return;
+    }
+    framesWanted_ = options_.frames > 0 ? options_.frames : (window ? 0 : 1);
+    realClock_ = window && !options_.dtGiven;
+
+    bool debug = installGLDebugOutput(options_.verbose);
+    if (options_.verbose) {
+        auto str = [](GLenum e) {
+            const GLubyte* s = glGetString(e);
+            return s ? reinterpret_cast<const char*>(s) : "?";
+        };
+        std::printf("backend: %s\nvendor: %s\nrenderer: %s\nversion: %s\nglsl: %s\n"
+                    "size: %dx%d, msaa %d, GL errors via %s\n",
+                    context_->description().c_str(), str(GL_VENDOR), str(GL_RENDERER), str(GL_VERSION),
+                    str(GL_SHADING_LANGUAGE_VERSION), width(), height(), config.samples,
+                    debug ? "KHR_debug output" : "glGetError");
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, context_->screenFramebuffer());
+    glViewport(0, 0, width(), height());
+    checkGLErrors();
+    clockStart_ = clockSeconds();
+}
+
+App::~App() { context_.reset(); }
+
+int App::width() const { return context_ ? context_->width() : options_.width; }
+int App::height() const { return context_ ? context_->height() : options_.height; }
+unsigned int App::screenFramebuffer() const { return context_ ? context_->screenFramebuffer() : 0; }
+bool App::headless() const { return !context_ || context_->headless(); }
+void* App::nativeWindow() const { return context_ ? context_->nativeWindow() : nullptr; }
+
+const std::string& App::knob(const std::string& name) const {
+    static const std::string none;
+    auto it = options_.knobs.find(name);
+    if (it == options_.knobs.end()) {
+        std::fprintf(stderr, "%s: no knob named '%s'\n", name_.c_str(), name.c_str());
+        return none;
+    }
+    return it->second;
+}
+
+double App::knobNumber(const std::string& name) const {
+    double v = 0;
+    parseNumber(knob(name), v);
+    return v;
+}
+
+bool App::knobOn(const std::string& name) const { return knob(name) == "on"; }
+
+int App::fail(const std::string& message) {
+    std::fprintf(stderr, "%s: %s\n", name_.c_str(), message.c_str());
+    exitCode_ = 1;
+    return 1;
+}
+
+int App::exitCode() const {
+    if (exitCode_ != 0) return exitCode_;
+    if (context_) checkGLErrors();  // errors in the lesson's clean-up count too
+    if (glErrorCount() > 0) {
+        std::fprintf(stderr, "%s: %d GL error(s)\n", name_.c_str(), glErrorCount());
+        return 1;
+    }
+    return 0;
+}
+
+bool App::frame() {
+    if (!context_) return false;
+    if (frameIndex_ >= 0) endFrame();
+    if (stop_) return false;
+    ++frameIndex_;
+    setGLErrorFrame(frameIndex_);
+    double t = realClock_ ? clockSeconds() - clockStart_ : frameIndex_ * options_.dt;
+    deltaTime_ = frameIndex_ == 0 ? options_.dt : t - time_;
+    time_ = t;
+    return true;
+}
+
+bool App::saveScreenshot(const std::string& path) {
+    std::vector<uint8_t> rgba;
+    std::string error;
+    if (!context_->readPixels(rgba) ||
+        !writePNG(path, imageFromRGBA(context_->width(), context_->height(), rgba), error)) {
+        fail(error.empty() ? path + ": cannot read the frame back" : error);
+        return false;
+    }
+    char full[PATH_MAX];
+    std::printf("wrote %s\n", realpath(path.c_str(), full) ? full : path.c_str());
+    return true;
+}
+
+void App::endFrame() {
+    checkGLErrors();
+    bool last = (framesWanted_ > 0 && frameIndex_ + 1 >= framesWanted_) || context_->closeRequested();
+    if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F12)) {
+        std::string path = options_.screenshot.empty() ? name_ + "-" + std::to_string(frameIndex_) + ".png"
+                                                       : options_.screenshot;
+        saveScreenshot(path);
+    }
+    if (last && !options_.screenshot.empty()) saveScreenshot(options_.screenshot);
+    context_->present();
+    checkGLErrors();
+    if (last) {
+        stop_ = true;
+        if (context_->headless() && options_.screenshot.empty() && options_.frames == 0)
+            std::printf("%s: rendered %d frame headless (%s); add --screenshot F.png to keep it\n", name_.c_str(),
+                        frameIndex_ + 1, backendName(options_.backend));
+    }
+}
+
+}  // namespace ogl

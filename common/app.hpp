@@ -1,0 +1,77 @@
+// ogl::App: what every lesson shares — the command line, the context, the frame loop with
+// simulated time, GL error checks and screenshots — so that a lesson's main() reads like the
+// tutorial: set up, `while (app.frame()) { draw }`, clean up, `return app.exitCode();`.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+
+// Each lesson target defines OGL_LESSON_DIR (its source folder, the last place files are
+// looked for). The default argument below expands in the lesson, so it sees the lesson's value.
+#ifndef OGL_LESSON_DIR
+#define OGL_LESSON_DIR ""
+#endif
+
+namespace ogl {
+
+class Context;
+
+class App {
+public:
+    App(int argc, char** argv, std::string title, std::vector<Knob> knobs = {},
+        const char* lessonDir = OGL_LESSON_DIR);
+    ~App();
+    App(const App&) = delete;
+    App& operator=(const App&) = delete;
+
+    // False after --help, a bad flag or a context that could not be made; return exitCode().
+    bool ok() const { return context_ != nullptr; }
+
+    // Ends the previous frame (error check, screenshot, swap) and starts the next one.
+    // False when the lesson should stop: --frames reached, ESC or the window closed.
+    bool frame();
+
+    // Simulated time headless (frame × dt), the clock in a window unless --dt is given.
+    double time() const { return time_; }
+    double deltaTime() const { return deltaTime_; }
+    int frameIndex() const { return frameIndex_; }
+    int width() const;
+    int height() const;
+    // Bind this where the tutorial binds framebuffer 0.
+    unsigned int screenFramebuffer() const;
+    bool headless() const;
+    void* nativeWindow() const;  // the GLFWwindow, for common/controls; nullptr headless
+
+    const Options& options() const { return options_; }
+    uint32_t seed() const { return options_.seed; }
+    bool verbose() const { return options_.verbose; }
+    // A lesson knob by name: its text, as a number, or whether a Flag is on.
+    const std::string& knob(const std::string& name) const;
+    double knobNumber(const std::string& name) const;
+    bool knobOn(const std::string& name) const;
+
+    // Prints "<lesson>: message" and makes the exit status 1; returns 1 for `return app.fail(...)`.
+    int fail(const std::string& message);
+    // 0 when everything went well (including --help), 2 for bad flags, 1 for anything else.
+    int exitCode() const;
+    const std::string& name() const { return name_; }
+
+private:
+    void endFrame();
+    bool saveScreenshot(const std::string& path);
+
+    std::string name_, title_;
+    Options options_;
+    std::unique_ptr<Context> context_;
+    int exitCode_ = 0;
+    int frameIndex_ = -1;
+    int framesWanted_ = 0;  // 0: until closed
+    bool stop_ = false;
+    bool realClock_ = false;
+    double time_ = 0, deltaTime_ = 0, clockStart_ = 0;
+};
+
+}  // namespace ogl

@@ -1,0 +1,61 @@
+// Command line of every lesson: the shared flags (DESIGN §4) and each lesson's own knobs.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ogl {
+
+enum class Backend { Window, Egl, OSMesa };
+const char* backendName(Backend b);
+
+// A lesson's own flag: `--name value` (or `--name` alone for a Flag).
+struct Knob {
+    enum class Kind { Flag, Choice, Number, Text };
+    Kind kind = Kind::Flag;
+    std::string name;
+    std::string defaultValue;
+    std::string help;
+    std::vector<std::string> choices;  // Choice: the allowed values
+    double min = 0, max = 0;           // Number: inclusive range
+
+    static Knob flag(std::string name, std::string help);
+    static Knob choice(std::string name, std::string def, std::string help, std::vector<std::string> choices);
+    static Knob number(std::string name, double def, std::string help, double min, double max);
+    // Free text, checked by the lesson (e.g. a list of numbers).
+    static Knob text(std::string name, std::string def, std::string help);
+};
+
+struct Options {
+    Backend backend = Backend::Egl;
+    bool gpu = false, software = false;
+    int width = 1024, height = 768;
+    int frames = 0;          // 0: the default (1 headless, until closed in a window)
+    double dt = 1.0 / 60.0;  // simulated seconds per frame
+    bool dtGiven = false;
+    int msaa = -1;           // -1: the default (4 in a window, 0 headless)
+    std::string screenshot;
+    std::string assets;
+    uint32_t seed = 1;
+    bool help = false, verbose = false;
+    std::map<std::string, std::string> knobs;  // every knob, with its default when not given
+};
+
+struct ParseResult {
+    bool ok = false;
+    Options options;
+    std::string error;  // one line, when !ok
+};
+
+// args excludes the program name. haveDisplay picks the default backend.
+ParseResult parseArgs(const std::vector<std::string>& args, const std::vector<Knob>& knobs, bool haveDisplay);
+std::string usage(const std::string& program, const std::string& title, const std::vector<Knob>& knobs);
+
+// Helpers the lessons' knobs use too.
+bool parseNumber(const std::string& s, double& out);
+bool parseInt(const std::string& s, long long& out);
+// "1,2.5,-3" -> {1, 2.5, -3}; false on anything else or on a count other than expectCount (when > 0).
+bool parseNumberList(const std::string& s, std::vector<double>& out, size_t expectCount = 0);
+
+}  // namespace ogl

@@ -1,0 +1,180 @@
+// GL loading shared by every backend, and the headless context: an EGL or OSMesa context that
+// renders into a framebuffer object the App owns (RGBA8 + 24-bit depth + 8-bit stencil,
+// multisampled with --msaa N and resolved before read-back).
+#include <GL/glew.h>
+
+#include <cstdio>
+#include <cstring>
+
+#include "context_internal.hpp"
+
+namespace ogl {
+
+bool loadGL(bool headless, bool gpuRequired, std::string& error) {
+    glewExperimental = GL_TRUE;  // needed in a core profile
+    GLenum r = glewInit();
+    // Headless, GLEW also tries GLX and reports that (4: no GLX display under EGL, 3 under
+    // OSMesa) after it loaded every GL function; what counts is that the functions are there.
+    bool glxOnly = headless && (r == GLEW_ERROR_NO_GLX_DISPLAY || r == GLEW_ERROR_GLX_VERSION_11_ONLY);
+    if (r != GLEW_OK && !glxOnly) {
+        error = std::string("Failed to initialize GLEW: ") + reinterpret_cast<const char*>(glewGetErrorString(r));
+        return false;
+    }
+    while (glGetError() != GL_NO_ERROR) {
+    }  // glewInit may leave GL_INVALID_ENUM in a core context
+    if (!glGenVertexArrays || !glBindFramebuffer || !glGetStringi || !glBlitFramebuffer) {
+        error = "GLEW loaded no OpenGL 3 functions";
+        return false;
+    }
+    GLint major = 0, minor = 0, profile = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+    if (major * 10 + minor < 33 || !(profile & GL_CONTEXT_CORE_PROFILE_BIT)) {
+        error = "got OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
+                ((profile & GL_CONTEXT_CORE_PROFILE_BIT) ? " core" : " (not core)") + ", need 3.3 core";
+        return false;
+    }
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (gpuRequired && renderer &&
+        (std::strstr(renderer, "llvmpipe") || std::strstr(renderer, "softpipe") || std::strstr(renderer, "swrast"))) {
+        error = std::string("--gpu: the renderer is software (") + renderer + ")";
+        return false;
+    }
+    return true;
+}
+
+namespace {
+
+class HeadlessContext : public Context {
+public:
+    std::unique_ptr<NativeContext> native;
+    int w = 0, h = 0, samples = 0;
+    GLuint drawFbo = 0, resolveFbo = 0;  // resolveFbo == drawFbo without MSAA
+    GLuint renderbuffers[4] = {0, 0, 0, 0};
+
+    ~HeadlessContext() override {
+        if (native) {
+            if (drawFbo != resolveFbo) glDeleteFramebuffers(1, &resolveFbo);
+            glDeleteFramebuffers(1, &drawFbo);
+            glDeleteRenderbuffers(4, renderbuffers);
+        }
+        native.reset();
+    }
+
+    bool createFramebuffers(std::string& error) {
+        GLint maxSamples = 0;
+        glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+        if (samples > maxSamples) {
+            error = "--msaa " + std::to_string(samples) + ": this renderer offers at most " +
+                    std::to_string(maxSamples) + " samples";
+            return false;
+        }
+        glGenRenderbuffers(4, renderbuffers);
+        auto make = [&](GLuint colour, GLuint depth, int n, GLuint& fbo) {
+            glGenFramebuffers(1, &fbo);
+            glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+            glBindRenderbuffer(GL_RENDERBUFFER, colour);
+            glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, w, h);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+            glBindRenderbuffer(GL_RENDERBUFFER, depth);
+            glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH24_STENCIL8, w, h);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+            return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+        };
+        bool ok = make(renderbuffers[0], renderbuffers[1], samples, drawFbo);
+        resolveFbo = drawFbo;
+        if (ok && samples > 0) ok = make(renderbuffers[2], renderbuffers[3], 0, resolveFbo);
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        glBindFramebuffer(GL_FRAMEBUFFER, drawFbo);
+        glViewport(0, 0, w, h);
+        if (!ok) error = "the offscreen framebuffer is incomplete";
+        return ok;
+    }
+
+    unsigned int screenFramebuffer() const override { return drawFbo; }
+    int width() const override { return w; }
+    int height() const override { return h; }
+    bool headless() const override { return true; }
+    bool closeRequested() override { return false; }
+    bool keyPressedOnce(int) override { return false; }
+    std::string description() const override { return native->description; }
+
+    void present() override {
+        if (samples > 0) resolve();
+        glFlush();
+    }
+
+    void resolve() {
+        GLint read = 0, draw = 0;
+        glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
+        glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw));
+    }
+
+    bool readPixels(std::vector<uint8_t>& rgba) override {
+        if (samples > 0) resolve();
+        return readFramebuffer(resolveFbo, w, h, rgba);
+    }
+
+    static bool readFramebuffer(GLuint fbo, int w, int h, std::vector<uint8_t>& rgba);
+};
+
+}  // namespace
+
+// Reads fbo's colour into rgba, top row first, restoring the state it touches.
+bool readFramebufferTopDown(GLuint fbo, bool backBuffer, int w, int h, std::vector<uint8_t>& rgba) {
+    GLint read = 0, alignment = 0, rowLength = 0, packBuffer = 0, readBuffer = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+    glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
+    glGetIntegerv(GL_PACK_ROW_LENGTH, &rowLength);
+    glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &packBuffer);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glGetIntegerv(GL_READ_BUFFER, &readBuffer);
+    glReadBuffer(backBuffer ? GL_BACK : GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    std::vector<uint8_t> bottomUp(size_t(w) * size_t(h) * 4);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    glReadBuffer(GLenum(readBuffer));
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, GLuint(packBuffer));
+    glPixelStorei(GL_PACK_ROW_LENGTH, rowLength);
+    glPixelStorei(GL_PACK_ALIGNMENT, alignment);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+    rgba.resize(bottomUp.size());
+    size_t row = size_t(w) * 4;
+    for (int y = 0; y < h; ++y)
+        std::memcpy(&rgba[size_t(y) * row], &bottomUp[size_t(h - 1 - y) * row], row);
+    return true;
+}
+
+bool HeadlessContext::readFramebuffer(GLuint fbo, int w, int h, std::vector<uint8_t>& rgba) {
+    return readFramebufferTopDown(fbo, false, w, h, rgba);
+}
+
+std::unique_ptr<Context> createHeadlessContext(const ContextConfig& config, std::string& error) {
+    auto c = std::make_unique<HeadlessContext>();
+    c->w = config.width;
+    c->h = config.height;
+    c->samples = config.samples;
+    c->native = config.backend == Backend::OSMesa ? makeOSMesaContext(config, error) : makeEglContext(config, error);
+    if (!c->native) return nullptr;
+    if (!loadGL(true, config.gpu, error)) {
+        c->native.reset();
+        return nullptr;
+    }
+    if (!c->createFramebuffers(error)) return nullptr;
+    return c;
+}
+
+std::unique_ptr<Context> createContext(const ContextConfig& config, std::string& error) {
+    if (config.backend == Backend::Window) return createWindowContext(config, error);
+    return createHeadlessContext(config, error);
+}
+
+}  // namespace ogl

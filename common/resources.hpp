@@ -1,0 +1,28 @@
+// Where a lesson's files are found: --assets DIR, then beside the executable, then the
+// lesson's source folder (OGL_TUTORIALS_SOURCE overrides where that folder is, for a moved tree).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace ogl {
+
+// Set once by the App; tests may call it directly.
+void setResourceDirs(std::vector<std::string> dirs);
+const std::vector<std::string>& resourceDirs();
+
+// The folders a lesson searches, in order, for the given --assets value and source folder.
+std::vector<std::string> lessonResourceDirs(const std::string& assetsDir, const std::string& lessonSourceDir);
+
+// Full path of an existing file, or "" with `tried` listing every path looked at.
+// Absolute names are used as they are.
+std::string findResource(const std::string& name, std::vector<std::string>* tried = nullptr);
+
+// findResource, printing "name: not found (tried a, b, c)" on failure.
+std::string findResourceOrComplain(const std::string& name);
+
+// Reads a whole file; false with a one-line reason in `error` on failure.
+bool readFile(const std::string& path, std::string& out, std::string& error);
+
+std::string executableDir();
+
+}  // namespace ogl

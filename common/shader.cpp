@@ -1,0 +1,132 @@
+#include "shader.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include "resources.hpp"
+
+namespace ogl {
+
+// Reads the driver's line number at s[pos...] for the common log formats; -1 if none.
+static long lineNumberIn(const std::string& s, size_t& rest) {
+    auto digits = [&](size_t& p) {
+        size_t start = p;
+        while (p < s.size() && std::isdigit(static_cast<unsigned char>(s[p]))) ++p;
+        return p > start;
+    };
+    size_t p = 0;
+    if (s.compare(0, 7, "ERROR: ") == 0 || s.compare(0, 9, "WARNING: ") == 0) p = s.find(' ') + 1;
+    if (!digits(p)) return -1;  // the source-string number
+    if (p < s.size() && (s[p] == ':' || s[p] == '(')) {
+        char open = s[p++];
+        size_t numStart = p;
+        if (!digits(p)) return -1;
+        long line = std::stol(s.substr(numStart, p - numStart));
+        if (open == '(' && p < s.size() && s[p] == ')') ++p;  // NVIDIA "0(12)"
+        if (open == ':' && p < s.size() && s[p] == '(') {     // Mesa "0:12(5)"
+            while (p < s.size() && s[p] != ')') ++p;
+            if (p < s.size()) ++p;
+        }
+        while (p < s.size() && (s[p] == ' ' || s[p] == ':')) ++p;
+        rest = p;
+        return line;
+    }
+    return -1;
+}
+
+std::string annotateShaderLog(const std::string& file, const std::string& log) {
+    std::istringstream in(log);
+    std::string line, out;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty()) continue;
+        size_t rest = 0;
+        long n = lineNumberIn(line, rest);
+        if (n >= 0) out += file + ":" + std::to_string(n) + ": " + line.substr(rest) + "\n";
+        else out += file + ": " + line + "\n";
+    }
+    return out;
+}
+
+}  // namespace ogl
+
+namespace {
+
+std::string infoLog(GLuint object, bool program) {
+    GLint length = 0;
+    if (program) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+    else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    if (length <= 1) return "";  // the text reads &v[0] of an empty vector here
+    std::vector<char> message(size_t(length) + 1, '\0');
+    if (program) glGetProgramInfoLog(object, length, nullptr, message.data());
+    else glGetShaderInfoLog(object, length, nullptr, message.data());
+    return message.data();
+}
+
+// Compiles one file into `shader`; prints the log with the file name on failure.
+bool compileFile(GLuint shader, const char* path) {
+    std::string found = ogl::findResourceOrComplain(path ? path : "");
+    if (found.empty()) return false;
+    std::string code, error;
+    if (!ogl::readFile(found, code, error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return false;
+    }
+    if (code.empty()) {
+        std::fprintf(stderr, "%s: the shader file is empty\n", found.c_str());
+        return false;
+    }
+    // The text prepends "\n" to each line it reads, which shifts the driver's line numbers
+    // by one; the file goes in verbatim so that errors name the right line.
+    std::printf("Compiling shader : %s\n", path);
+    const char* source = code.c_str();
+    GLint length = GLint(code.size());
+    glShaderSource(shader, 1, &source, &length);
+    glCompileShader(shader);
+    GLint result = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &result);
+    std::string log = infoLog(shader, false);
+    if (result != GL_TRUE) {
+        std::fprintf(stderr, "%s: does not compile\n%s", found.c_str(),
+                     ogl::annotateShaderLog(found, log.empty() ? "no log from the driver" : log).c_str());
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path) {
+    GLuint VertexShaderID = glCreateShader(GL_VERTEX_SHADER);
+    GLuint FragmentShaderID = glCreateShader(GL_FRAGMENT_SHADER);
+    bool compiled = compileFile(VertexShaderID, vertex_file_path);
+    compiled = compileFile(FragmentShaderID, fragment_file_path) && compiled;  // report both files
+    if (!compiled) {
+        glDeleteShader(VertexShaderID);
+        glDeleteShader(FragmentShaderID);
+        return 0;
+    }
+
+    std::printf("Linking program\n");
+    GLuint ProgramID = glCreateProgram();
+    glAttachShader(ProgramID, VertexShaderID);
+    glAttachShader(ProgramID, FragmentShaderID);
+    glLinkProgram(ProgramID);
+    GLint result = GL_FALSE;
+    glGetProgramiv(ProgramID, GL_LINK_STATUS, &result);
+    std::string log = infoLog(ProgramID, true);
+    glDetachShader(ProgramID, VertexShaderID);
+    glDetachShader(ProgramID, FragmentShaderID);
+    glDeleteShader(VertexShaderID);
+    glDeleteShader(FragmentShaderID);
+    if (result != GL_TRUE) {
+        std::string name = std::string(vertex_file_path) + " + " + fragment_file_path;
+        std::fprintf(stderr, "%s: does not link\n%s", name.c_str(),
+                     ogl::annotateShaderLog(name, log.empty() ? "no log from the driver" : log).c_str());
+        glDeleteProgram(ProgramID);
+        return 0;
+    }
+    return ProgramID;
+}

@@ -1,0 +1,1 @@
+ogl_add_lesson(playground playground.cpp)

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs what ogl-tutorials needs on Debian 12, skipping what is already there.
+set -euo pipefail
+
+packages=(
+  cmake make g++ clang pkg-config
+  libglfw3-dev libglew-dev libglm-dev
+  libegl-dev libgl1-mesa-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev
+  libstb-dev libtinyobjloader-dev fonts-dejavu-core
+  libgtest-dev googletest libbenchmark-dev
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: everything is installed"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

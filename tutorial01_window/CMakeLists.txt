@@ -1,0 +1,1 @@
+ogl_add_lesson(tutorial01_window tutorial01.cpp)

@@ -1,0 +1,1 @@
+ogl_add_lesson(tutorial02_red_triangle tutorial02.cpp)

@@ -1,0 +1,1 @@
+ogl_add_lesson(tutorial03_matrices tutorial03.cpp)

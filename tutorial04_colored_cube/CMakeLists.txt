@@ -1,0 +1,1 @@
+ogl_add_lesson(tutorial04_colored_cube tutorial04.cpp)
