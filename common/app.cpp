@@ -86,7 +86,7 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
             return s ? reinterpret_cast<const char*>(s) : "?";
         };
         std::printf("backend: %s\nvendor: %s\nrenderer: %s\nversion: %s\nglsl: %s\n"
-                    "size: %dx%d, msaa %d, GL errors via %s\n",
+                    "size: %dx%d, msaa %d, error checks: %s\n",
                     context_->description().c_str(), str(GL_VENDOR), str(GL_RENDERER), str(GL_VERSION),
                     str(GL_SHADING_LANGUAGE_VERSION), width(), height(), config.samples,
                     debug ? "KHR_debug output" : "glGetError");

@@ -277,7 +277,7 @@ std::string usage(const std::string& program, const std::string& title, const st
     s << title << "\n\nusage: " << program << " [flags]\n\n";
     auto line = [&](const std::string& flag, const std::string& help) {
         s << "  " << flag;
-        for (size_t n = flag.size(); n < 26; ++n) s << ' ';
+        for (size_t n = flag.size(); n < 30; ++n) s << ' ';
         s << ' ' << help << '\n';
     };
     if (!knobs.empty()) {

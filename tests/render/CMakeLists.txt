@@ -1,0 +1,37 @@
+# Headless screenshot tests of every lesson on egl and osmesa (DESIGN §6), driven by cases.txt.
+set(golden_dir ${CMAKE_SOURCE_DIR}/tests/golden)
+set(out_dir ${CMAKE_BINARY_DIR}/tests/render/out)
+file(STRINGS cases.txt case_lines)
+foreach(line ${case_lines})
+  if(line MATCHES "^#" OR line STREQUAL "")
+    continue()
+  endif()
+  separate_arguments(parts UNIX_COMMAND "${line}")
+  list(POP_FRONT parts name lesson)
+  foreach(backend egl osmesa)
+    add_test(NAME render.${name}.${backend}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh ${CMAKE_BINARY_DIR} ${golden_dir} ${out_dir}
+              ${name} ${backend} ${lesson} ${parts})
+    set_tests_properties(render.${name}.${backend} PROPERTIES
+      FIXTURES_SETUP render.${name}.${backend} LABELS render TIMEOUT 300)
+  endforeach()
+  # The two software paths must agree to within 2/255 on every pixel.
+  add_test(NAME render.${name}.egl_vs_osmesa
+    COMMAND imgdiff ${out_dir}/${name}.egl.png ${out_dir}/${name}.osmesa.png --tolerance 2 --max-fail 0)
+  set_tests_properties(render.${name}.egl_vs_osmesa PROPERTIES
+    FIXTURES_REQUIRED "render.${name}.egl;render.${name}.osmesa" LABELS render)
+endforeach()
+
+add_test(NAME window.tutorial02_red_triangle
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh ${CMAKE_BINARY_DIR} ${golden_dir} ${out_dir})
+set_tests_properties(window.tutorial02_red_triangle PROPERTIES LABELS "render;window" TIMEOUT 180)
+
+# Checks from first principles, and how the lessons behave as programs (files, flags).
+add_executable(render_checks firstprinciples_test.cpp lessons_test.cpp lesson_runner.cpp)
+target_link_libraries(render_checks PRIVATE ogl_common GTest::gtest_main)
+target_compile_options(render_checks PRIVATE ${OGL_WARNINGS})
+target_compile_definitions(render_checks PRIVATE OGL_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(render_checks imgdiff)
+get_property(lessons GLOBAL PROPERTY OGL_LESSONS)
+add_dependencies(render_checks ${lessons})
+gtest_discover_tests(render_checks PROPERTIES LABELS render DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,145 @@
+// Images whose content follows from the lesson's geometry, checked without a golden.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "lesson_runner.hpp"
+
+namespace {
+
+const int W = 512, H = 384;
+const uint8_t kClear[3] = {0, 0, 102};  // glClearColor(0, 0, 0.4) in 8 bits
+
+bool isColor(const uint8_t* p, const uint8_t* c) { return p[0] == c[0] && p[1] == c[1] && p[2] == c[2]; }
+
+// Window pixel (y down) of a model-space point seen through mvp.
+glm::vec2 toPixel(const glm::mat4& mvp, glm::vec3 p) {
+    glm::vec4 clip = mvp * glm::vec4(p, 1.0f);
+    glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    return {(ndc.x + 1.0f) * 0.5f * W, (1.0f - ndc.y) * 0.5f * H};
+}
+
+// Convex hull, counter-clockwise in y-down pixel space seen as a plain plane.
+std::vector<glm::vec2> convexHull(std::vector<glm::vec2> pts) {
+    std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    auto cross = [](glm::vec2 o, glm::vec2 a, glm::vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+    std::vector<glm::vec2> h(2 * pts.size());
+    size_t k = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+        while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+        h[k++] = pts[i];
+    }
+    for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+        while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+        h[k++] = pts[i];
+    }
+    h.resize(k - 1);
+    return h;
+}
+
+// Signed distance-like value of p to a convex polygon: < -m means more than m inside, > m
+// means more than m outside (the max of the edge-line distances never overstates either).
+float polygonDistance(const std::vector<glm::vec2>& poly, glm::vec2 p) {
+    float d = -1e30f;
+    for (size_t i = 0; i < poly.size(); ++i) {
+        glm::vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+        glm::vec2 e = glm::normalize(b - a);
+        glm::vec2 outward(e.y, -e.x);  // for counter-clockwise order in this frame
+        d = std::max(d, glm::dot(p - a, outward));
+    }
+    return d;
+}
+
+// Checks pixels more than 2 px inside the polygon with `inside` and more than 2 px outside
+// are the clear colour; returns how many of each failed.
+void checkCoverage(const ogl::Image& img, const std::vector<glm::vec2>& poly,
+                   const std::function<bool(const uint8_t*)>& inside, int& badInside, int& badOutside,
+                   int& insideCount) {
+    badInside = badOutside = insideCount = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            float d = polygonDistance(poly, {x + 0.5f, y + 0.5f});
+            const uint8_t* p = img.at(x, y);
+            if (d < -2) {
+                ++insideCount;
+                if (!inside(p)) ++badInside;
+            } else if (d > 2 && !isColor(p, kClear)) {
+                ++badOutside;
+            }
+        }
+}
+
+class PerBackend : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(PerBackend, WindowIsClearedToDarkBlueEverywhere) {
+    LessonRun run = renderLesson("tutorial01_window", GetParam());
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    ASSERT_EQ(run.image.width, W);
+    int wrong = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) wrong += !isColor(run.image.at(x, y), kClear);
+    EXPECT_EQ(wrong, 0);
+}
+
+TEST_P(PerBackend, RedTriangleCoversExactlyItsThreeVertices) {
+    LessonRun run = renderLesson("tutorial02_red_triangle", GetParam());
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    // NDC (-1,-1), (1,-1), (0,1) with no transform.
+    std::vector<glm::vec2> tri = convexHull({{0, H}, {W, H}, {W / 2.0f, 0}});
+    const uint8_t red[3] = {255, 0, 0};
+    int badIn, badOut, n;
+    checkCoverage(run.image, tri, [&](const uint8_t* p) { return isColor(p, red); }, badIn, badOut, n);
+    EXPECT_GT(n, W * H / 3);  // "covers most of the screen"
+    EXPECT_EQ(badIn, 0);
+    EXPECT_EQ(badOut, 0);
+}
+
+TEST_P(PerBackend, CubeCoversExactlyItsProjectedSilhouette) {
+    LessonRun run = renderLesson("tutorial04_colored_cube", GetParam());
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    glm::mat4 mvp = glm::perspective(glm::radians(45.0f), float(W) / H, 0.1f, 100.0f) *
+                    glm::lookAt(glm::vec3(4, 3, -3), glm::vec3(0), glm::vec3(0, 1, 0));
+    std::vector<glm::vec2> corners;
+    for (int i = 0; i < 8; ++i)
+        corners.push_back(toPixel(mvp, {i & 1 ? 1.f : -1.f, i & 2 ? 1.f : -1.f, i & 4 ? 1.f : -1.f}));
+    std::vector<glm::vec2> hull = convexHull(corners);
+    ASSERT_EQ(hull.size(), 6u);  // a cube seen from a corner shows a hexagon
+    int badIn, badOut, n;
+    checkCoverage(run.image, hull, [](const uint8_t* p) { return !isColor(p, kClear); }, badIn, badOut, n);
+    EXPECT_GT(n, 10000);
+    EXPECT_EQ(badIn, 0);
+    EXPECT_EQ(badOut, 0);
+}
+
+TEST_P(PerBackend, ConvexCubeWithDepthTestEqualsBackFaceCullingWithout) {
+    LessonRun depth = renderLesson("tutorial04_colored_cube", GetParam(), "--depth-test on --cull none");
+    LessonRun culled = renderLesson("tutorial04_colored_cube", GetParam(), "--depth-test off --cull back");
+    LessonRun neither = renderLesson("tutorial04_colored_cube", GetParam(), "--depth-test off --cull none");
+    ASSERT_EQ(depth.exitCode, 0) << depth.output;
+    ASSERT_EQ(culled.exitCode, 0) << culled.output;
+    ASSERT_EQ(neither.exitCode, 0) << neither.output;
+    ogl::ImageDiff same = ogl::compareImages(depth.image, culled.image, 0);
+    EXPECT_EQ(same.failing, 0u) << "max diff " << same.maxChannelDiff;
+    // And the comparison can fail: without either, back faces show through.
+    EXPECT_GT(ogl::compareImages(depth.image, neither.image, 0).failing, 1000u);
+}
+
+TEST_P(PerBackend, HeadlessRunsRepeatExactly) {
+    LessonRun a = renderLesson("tutorial04_colored_cube", GetParam(), "--animate-colors --frames 12");
+    LessonRun b = renderLesson("tutorial04_colored_cube", GetParam(), "--animate-colors --frames 12");
+    LessonRun first = renderLesson("tutorial04_colored_cube", GetParam(), "--animate-colors --frames 1");
+    ASSERT_EQ(a.exitCode, 0) << a.output;
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    ASSERT_EQ(first.exitCode, 0) << first.output;
+    EXPECT_EQ(ogl::compareImages(a.image, b.image, 0).failing, 0u);
+    EXPECT_GT(ogl::compareImages(a.image, first.image, 8).failing, 1000u);  // the colours did change
+}
+
+INSTANTIATE_TEST_SUITE_P(Headless, PerBackend, ::testing::Values("egl", "osmesa"));

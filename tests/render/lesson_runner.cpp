@@ -1,0 +1,40 @@
+#include "lesson_runner.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sys/wait.h>
+#include <unistd.h>
+
+std::string lessonPath(const std::string& lesson) { return std::string(OGL_BUILD_DIR) + "/" + lesson + "/" + lesson; }
+
+std::string tempPath(const std::string& name) {
+    auto dir = std::filesystem::temp_directory_path() / ("ogl_render_checks_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return (dir / name).string();
+}
+
+LessonRun runCommand(const std::string& command, int timeoutSeconds) {
+    LessonRun run;
+    std::string full = "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe timeout " + std::to_string(timeoutSeconds) +
+                       " sh -c '" + command + "' 2>&1";
+    FILE* pipe = popen(full.c_str(), "r");
+    if (!pipe) return run;
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) run.output.append(buf, n);
+    int status = pclose(pipe);
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+}
+
+LessonRun renderLesson(const std::string& lesson, const std::string& backend, const std::string& flags) {
+    static int counter = 0;
+    std::string png = tempPath(lesson + "_" + backend + "_" + std::to_string(counter++) + ".png");
+    LessonRun run = runCommand(lessonPath(lesson) + " --backend " + backend + " --size 512x384 --screenshot " + png +
+                               " " + flags);
+    std::string error;
+    if (run.exitCode == 0 && !ogl::readPNG(png, run.image, error)) run.output += error;
+    std::filesystem::remove(png);
+    return run;
+}

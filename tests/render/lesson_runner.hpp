@@ -1,0 +1,19 @@
+// Runs a lesson binary headless (llvmpipe) from a test and reads back its screenshot.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "common/image.hpp"
+
+struct LessonRun {
+    int exitCode = -1;
+    std::string output;  // stdout and stderr together
+    ogl::Image image;    // the screenshot, when one was written
+};
+
+std::string lessonPath(const std::string& lesson);
+// Runs `command` through the shell with a time limit; exit code 124 means it timed out.
+LessonRun runCommand(const std::string& command, int timeoutSeconds = 120);
+// Runs the lesson on `backend` at 512x384 with the extra flags and loads its screenshot.
+LessonRun renderLesson(const std::string& lesson, const std::string& backend, const std::string& flags = "");
+std::string tempPath(const std::string& name);

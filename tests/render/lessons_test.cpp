@@ -1,0 +1,109 @@
+// The lessons as programs: found files, bad flags, missing files, --gpu without a GPU.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "lesson_runner.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+}  // namespace
+
+TEST(Lesson, StartedFromRootFindsItsShaders) {
+    std::string png = tempPath("from_root.png");
+    LessonRun run = runCommand("cd / && " + lessonPath("tutorial02_red_triangle") + " --backend egl --screenshot " + png);
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_TRUE(fs::exists(png));
+    EXPECT_TRUE(contains(run.output, "wrote " + png)) << run.output;
+}
+
+TEST(Lesson, MissingVertexShaderFailsFastNamingTheFile) {
+    // A copy of the lesson with only its fragment shader beside it, and the source tree out of reach.
+    fs::path dir = tempPath("lonely_lesson");
+    fs::create_directories(dir);
+    fs::path exe = dir / "tutorial02_red_triangle";
+    fs::copy_file(lessonPath("tutorial02_red_triangle"), exe, fs::copy_options::overwrite_existing);
+    fs::copy_file(fs::path(lessonPath("tutorial02_red_triangle")).parent_path() / "SimpleFragmentShader.fragmentshader",
+                  dir / "SimpleFragmentShader.fragmentshader", fs::copy_options::overwrite_existing);
+    LessonRun run = runCommand("cd " + dir.string() + " && OGL_TUTORIALS_SOURCE=" + dir.string() + "/nowhere " +
+                                   exe.string() + " --backend egl </dev/null",
+                               5);
+    EXPECT_NE(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.exitCode, 124) << "did not exit within 5 s: " << run.output;
+    EXPECT_TRUE(contains(run.output, "SimpleVertexShader.vertexshader: not found (tried " + dir.string() +
+                                         "/SimpleVertexShader.vertexshader, " + dir.string() +
+                                         "/nowhere/tutorial02_red_triangle/SimpleVertexShader.vertexshader)"))
+        << run.output;
+    EXPECT_TRUE(contains(run.output, "cannot build the shader program")) << run.output;
+    fs::remove_all(dir);
+}
+
+TEST(Lesson, UnknownFlagPrintsUsageAndExitsWithTwo) {
+    LessonRun run = runCommand(lessonPath("tutorial03_matrices") + " --frobnicate");
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_TRUE(contains(run.output, "unknown flag '--frobnicate'")) << run.output;
+    EXPECT_TRUE(contains(run.output, "usage:")) << run.output;
+}
+
+TEST(Lesson, MalformedValueExitsWithTwo) {
+    LessonRun run = runCommand(lessonPath("tutorial03_matrices") + " --projection fisheye");
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_TRUE(contains(run.output, "--projection expects perspective|ortho, got 'fisheye'")) << run.output;
+}
+
+TEST(Lesson, HelpListsTheLessonKnobsAndOnlyFlagsThatWork) {
+    LessonRun run = runCommand(lessonPath("tutorial04_colored_cube") + " --help");
+    EXPECT_EQ(run.exitCode, 0);
+    for (const char* flag : {"--colors random|position", "--animate-colors", "--depth-test on|off", "--cull none|back",
+                             "--with-triangle", "--backend", "--msaa", "--screenshot"})
+        EXPECT_TRUE(contains(run.output, flag)) << flag << "\n" << run.output;
+    EXPECT_FALSE(contains(run.output, "--benchmark"));
+    EXPECT_FALSE(contains(run.output, "--stats"));
+}
+
+TEST(Lesson, AssetsFolderMustExist) {
+    LessonRun run = runCommand(lessonPath("tutorial02_red_triangle") + " --backend egl --assets /no/such/folder");
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_TRUE(contains(run.output, "--assets /no/such/folder: not a folder")) << run.output;
+}
+
+TEST(Lesson, AssetsFolderComesFirst) {
+    // A fragment shader in --assets that paints green wins over the lesson's red one.
+    fs::path dir = tempPath("assets_first");
+    fs::create_directories(dir);
+    std::string png = (dir / "green.png").string();
+    {
+        std::FILE* f = std::fopen((dir / "SimpleFragmentShader.fragmentshader").c_str(), "w");
+        std::fputs("#version 330 core\nout vec3 color;\nvoid main(){ color = vec3(0,1,0); }\n", f);
+        std::fclose(f);
+    }
+    LessonRun run = runCommand(lessonPath("tutorial02_red_triangle") + " --backend egl --size 64x64 --assets " +
+                               dir.string() + " --screenshot " + png);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    ogl::Image img;
+    std::string error;
+    ASSERT_TRUE(ogl::readPNG(png, img, error)) << error;
+    const uint8_t* centre = img.at(32, 40);
+    EXPECT_EQ(centre[0], 0);
+    EXPECT_EQ(centre[1], 255);
+    fs::remove_all(dir);
+}
+
+TEST(Lesson, GpuFlagFailsClearlyWithoutHardware) {
+    LessonRun run = runCommand("unset LIBGL_ALWAYS_SOFTWARE; " + lessonPath("tutorial02_red_triangle") +
+                               " --backend egl --gpu --verbose");
+    if (run.exitCode == 0) {  // a machine with a GPU: then it must not be llvmpipe
+        EXPECT_FALSE(contains(run.output, "renderer: llvmpipe")) << run.output;
+        return;
+    }
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_TRUE(contains(run.output, "--gpu:")) << run.output;
+}
+
+TEST(Lesson, MsaaBeyondTheRendererIsRefused) {
+    LessonRun run = runCommand(lessonPath("tutorial01_window") + " --backend egl --msaa 32");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_TRUE(contains(run.output, "--msaa 32: this renderer offers at most")) << run.output;
+}

@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include "common/args.hpp"
+
+using ogl::Knob;
+using ogl::parseArgs;
+
+namespace {
+const std::vector<Knob> kKnobs = {Knob::choice("projection", "perspective", "p", {"perspective", "ortho"}),
+                                  Knob::number("power", 50, "light power", 0, 1000),
+                                  Knob::flag("upside-down", "flip"), Knob::text("camera", "0,0,5", "pose")};
+
+ogl::ParseResult parse(std::vector<std::string> args, bool display = false) { return parseArgs(args, kKnobs, display); }
+}  // namespace
+
+TEST(Args, DefaultsFollowTheDesign) {
+    auto r = parse({});
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.options.backend, ogl::Backend::Egl);
+    EXPECT_EQ(r.options.width, 1024);
+    EXPECT_EQ(r.options.height, 768);
+    EXPECT_EQ(r.options.frames, 0);
+    EXPECT_EQ(r.options.msaa, -1);
+    EXPECT_DOUBLE_EQ(r.options.dt, 1.0 / 60.0);
+    EXPECT_EQ(r.options.seed, 1u);
+    EXPECT_EQ(r.options.knobs.at("projection"), "perspective");
+    EXPECT_EQ(r.options.knobs.at("power"), "50");
+    EXPECT_EQ(r.options.knobs.at("upside-down"), "off");
+}
+
+TEST(Args, DisplayMakesWindowTheDefaultBackend) {
+    EXPECT_EQ(parse({}, true).options.backend, ogl::Backend::Window);
+    EXPECT_EQ(parse({"--backend", "osmesa"}, true).options.backend, ogl::Backend::OSMesa);
+}
+
+TEST(Args, ParsesEverySharedFlag) {
+    auto r = parse({"--backend", "osmesa", "--size", "512x384", "--frames", "7", "--dt", "0.5", "--msaa", "4",
+                    "--screenshot", "a.png", "--assets", "/tmp", "--seed", "42", "--verbose", "--software"});
+    ASSERT_TRUE(r.ok) << r.error;
+    const auto& o = r.options;
+    EXPECT_EQ(o.backend, ogl::Backend::OSMesa);
+    EXPECT_EQ(o.width, 512);
+    EXPECT_EQ(o.height, 384);
+    EXPECT_EQ(o.frames, 7);
+    EXPECT_DOUBLE_EQ(o.dt, 0.5);
+    EXPECT_TRUE(o.dtGiven);
+    EXPECT_EQ(o.msaa, 4);
+    EXPECT_EQ(o.screenshot, "a.png");
+    EXPECT_EQ(o.assets, "/tmp");
+    EXPECT_EQ(o.seed, 42u);
+    EXPECT_TRUE(o.verbose);
+    EXPECT_TRUE(o.software);
+}
+
+TEST(Args, AcceptsFlagEqualsValue) {
+    auto r = parse({"--size=64x32", "--projection=ortho", "--power=12.5"});
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.options.width, 64);
+    EXPECT_EQ(r.options.height, 32);
+    EXPECT_EQ(r.options.knobs.at("projection"), "ortho");
+    EXPECT_EQ(r.options.knobs.at("power"), "12.5");
+}
+
+TEST(Args, ParsesLessonKnobs) {
+    auto r = parse({"--projection", "ortho", "--upside-down", "--camera", "1,2,3", "--power", "0"});
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.options.knobs.at("projection"), "ortho");
+    EXPECT_EQ(r.options.knobs.at("upside-down"), "on");
+    EXPECT_EQ(r.options.knobs.at("camera"), "1,2,3");
+    EXPECT_EQ(r.options.knobs.at("power"), "0");
+}
+
+struct BadArgs {
+    std::vector<std::string> args;
+    std::string expectInError;
+};
+
+class ArgsRejects : public ::testing::TestWithParam<BadArgs> {};
+
+TEST_P(ArgsRejects, WithAOneLineReason) {
+    auto r = parse(GetParam().args);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.error.find(GetParam().expectInError), std::string::npos) << r.error;
+    EXPECT_EQ(r.error.find('\n'), std::string::npos) << r.error;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Malformed, ArgsRejects,
+    ::testing::Values(BadArgs{{"--frobnicate"}, "unknown flag '--frobnicate'"},
+                      BadArgs{{"positional"}, "unexpected argument"},
+                      BadArgs{{"--"}, "unexpected argument"},
+                      BadArgs{{"--size"}, "--size needs a value"},
+                      BadArgs{{"--size", "0x5"}, "--size expects"},
+                      BadArgs{{"--size", "100"}, "--size expects"},
+                      BadArgs{{"--size", "100x"}, "--size expects"},
+                      BadArgs{{"--size", "99999x10"}, "--size expects"},
+                      BadArgs{{"--size", "-4x4"}, "--size expects"},
+                      BadArgs{{"--frames", "0"}, "--frames expects"},
+                      BadArgs{{"--frames", "-3"}, "--frames expects"},
+                      BadArgs{{"--frames", "3x"}, "--frames expects"},
+                      BadArgs{{"--dt", "nan"}, "--dt expects"},
+                      BadArgs{{"--dt", "-1"}, "--dt expects"},
+                      BadArgs{{"--dt", "inf"}, "--dt expects"},
+                      BadArgs{{"--msaa", "64"}, "--msaa expects"},
+                      BadArgs{{"--seed", "4294967296"}, "--seed expects"},
+                      BadArgs{{"--seed", "-1"}, "--seed expects"},
+                      BadArgs{{"--backend", "vulkan"}, "--backend expects"},
+                      BadArgs{{"--screenshot", ""}, "--screenshot needs"},
+                      BadArgs{{"--verbose=yes"}, "takes no value"},
+                      BadArgs{{"--upside-down=1"}, "takes no value"},
+                      BadArgs{{"--projection", "fisheye"}, "--projection expects perspective|ortho"},
+                      BadArgs{{"--power", "1001"}, "--power expects a number from 0 to 1000"},
+                      BadArgs{{"--power", "lots"}, "--power expects"},
+                      BadArgs{{"--gpu", "--software"}, "exclude each other"},
+                      BadArgs{{"--gpu", "--backend", "osmesa"}, "--gpu needs"}));
+
+TEST(Args, UsageListsEveryFlagAndKnob) {
+    std::string u = ogl::usage("lesson", "Title", kKnobs);
+    for (const char* flag : {"--backend", "--gpu", "--software", "--size", "--frames", "--dt", "--msaa", "--screenshot",
+                             "--assets", "--seed", "--verbose", "--help", "--projection perspective|ortho", "--power",
+                             "--upside-down", "--camera"})
+        EXPECT_NE(u.find(flag), std::string::npos) << flag;
+}
+
+TEST(Args, NumberListParsesExactlyTheExpectedCount) {
+    std::vector<double> v;
+    EXPECT_TRUE(ogl::parseNumberList("1,-2.5,+3", v, 3));
+    EXPECT_EQ(v, (std::vector<double>{1, -2.5, 3}));
+    EXPECT_FALSE(ogl::parseNumberList("1,2", v, 3));
+    EXPECT_FALSE(ogl::parseNumberList("1,,2", v));
+    EXPECT_FALSE(ogl::parseNumberList("1,a", v));
+    EXPECT_FALSE(ogl::parseNumberList("", v));
+}

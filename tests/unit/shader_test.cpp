@@ -1,0 +1,98 @@
+#include <GL/glew.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/resources.hpp"
+#include "common/shader.hpp"
+#include "gl_fixture.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+class ShaderTest : public GLTest {
+protected:
+    fs::path dir;
+    void SetUp() override {
+        GLTest::SetUp();
+        dir = fs::temp_directory_path() / ("ogl_shader_" + std::to_string(::getpid()));
+        fs::create_directories(dir);
+        ogl::setResourceDirs({dir.string()});
+        write("good.vertexshader",
+              "#version 330 core\nlayout(location = 0) in vec3 p;\nout vec3 v;\nvoid main(){ v = p; gl_Position = "
+              "vec4(p, 1); }\n");
+        write("good.fragmentshader", "#version 330 core\nin vec3 v;\nout vec3 color;\nvoid main(){ color = v; }\n");
+    }
+    void TearDown() override {
+        fs::remove_all(dir);
+        ogl::setResourceDirs({});
+    }
+    void write(const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; }
+    GLuint load(const char* vs, const char* fs, std::string& err) {
+        ::testing::internal::CaptureStderr();
+        ::testing::internal::CaptureStdout();
+        GLuint id = LoadShaders(vs, fs);
+        ::testing::internal::GetCapturedStdout();
+        err = ::testing::internal::GetCapturedStderr();
+        return id;
+    }
+};
+}  // namespace
+
+TEST_F(ShaderTest, GoodPairLinks) {
+    std::string err;
+    GLuint id = load("good.vertexshader", "good.fragmentshader", err);
+    EXPECT_NE(id, 0u) << err;
+    EXPECT_EQ(err, "");
+    glDeleteProgram(id);
+}
+
+TEST_F(ShaderTest, MissingFileGivesZeroAndNamesTheFile) {
+    std::string err;
+    EXPECT_EQ(load("missing.vertexshader", "good.fragmentshader", err), 0u);
+    EXPECT_NE(err.find("missing.vertexshader: not found (tried " + (dir / "missing.vertexshader").string() + ")"),
+              std::string::npos)
+        << err;
+}
+
+TEST_F(ShaderTest, CompileErrorGivesZeroAndNamesFileAndLine) {
+    write("broken.fragmentshader", "#version 330 core\nout vec3 color;\nvoid main(){\n  color = vec3(1,0,0)\n}\n");
+    std::string err;
+    EXPECT_EQ(load("good.vertexshader", "broken.fragmentshader", err), 0u);
+    std::string file = (dir / "broken.fragmentshader").string();
+    EXPECT_NE(err.find(file + ": does not compile"), std::string::npos) << err;
+    // The missing ';' is reported on line 4 or 5 (where the parser notices), with the file name.
+    bool named = err.find(file + ":4:") != std::string::npos || err.find(file + ":5:") != std::string::npos;
+    EXPECT_TRUE(named) << err;
+}
+
+TEST_F(ShaderTest, EmptyFileIsRefused) {
+    write("empty.vertexshader", "");
+    std::string err;
+    EXPECT_EQ(load("empty.vertexshader", "good.fragmentshader", err), 0u);
+    EXPECT_NE(err.find("empty.vertexshader: the shader file is empty"), std::string::npos) << err;
+}
+
+TEST_F(ShaderTest, LinkErrorGivesZeroAndNamesBothFiles) {
+    // The fragment shader reads a vec4 where the vertex shader writes a vec3: compiles, cannot link.
+    write("mismatch.fragmentshader", "#version 330 core\nin vec4 v;\nout vec4 color;\nvoid main(){ color = v; }\n");
+    std::string err;
+    EXPECT_EQ(load("good.vertexshader", "mismatch.fragmentshader", err), 0u);
+    EXPECT_NE(err.find("good.vertexshader + mismatch.fragmentshader: does not link"), std::string::npos) << err;
+    GLint current = -1;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+    EXPECT_EQ(current, 0);
+}
+
+TEST(ShaderLog, MesaNvidiaAndAmdLinesGetTheFileAndLine) {
+    std::string out = ogl::annotateShaderLog("f.glsl",
+                                             "0:12(5): error: syntax error, unexpected '}'\n"
+                                             "0(7) : error C0000: syntax error\n"
+                                             "ERROR: 0:3: 'x' : undeclared identifier\n"
+                                             "some other line\n");
+    EXPECT_EQ(out,
+              "f.glsl:12: error: syntax error, unexpected '}'\n"
+              "f.glsl:7: error C0000: syntax error\n"
+              "f.glsl:3: 'x' : undeclared identifier\n"
+              "f.glsl: some other line\n");
+}
