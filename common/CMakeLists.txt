@@ -1,16 +1,6 @@
-add_library(ogl_common STATIC
-  args.cpp
-  resources.cpp
-  context_headless.cpp
-  context_egl.cpp
-  context_osmesa.cpp
-  context_window.cpp
-  gldebug.cpp
-  app.cpp
-  shader.cpp
-  image.cpp
-  stb_impl.cpp
-)
+# Every .cpp here is part of ogl_common (one concern per file, see STYLE.md).
+file(GLOB ogl_common_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(ogl_common STATIC ${ogl_common_sources})
 target_include_directories(ogl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_include_directories(ogl_common SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_compile_options(ogl_common PRIVATE ${OGL_WARNINGS})

@@ -1,12 +1,12 @@
-add_executable(unit_tests
-  args_test.cpp
-  resources_test.cpp
-  shader_test.cpp
-  image_test.cpp
-  context_test.cpp
-)
+# unit_tests: every *_test.cpp here except app_test.cpp, which needs a program of its own
+# (each App makes and destroys its own current context).
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(REMOVE_ITEM unit_sources ${CMAKE_CURRENT_SOURCE_DIR}/app_test.cpp)
+add_executable(unit_tests ${unit_sources})
 target_link_libraries(unit_tests PRIVATE ogl_common GTest::gtest_main)
 target_compile_options(unit_tests PRIVATE ${OGL_WARNINGS})
+target_compile_definitions(unit_tests PRIVATE OGL_BUILD_DIR="${CMAKE_BINARY_DIR}"
+                                              OGL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests
   PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe" LABELS unit
   DISCOVERY_TIMEOUT 30)
