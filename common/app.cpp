@@ -27,8 +27,12 @@ static bool haveDisplay() {
     return (x && *x) || (w && *w);
 }
 
+static App* g_current = nullptr;
+App* App::current() { return g_current; }
+
 App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, const char* lessonDir)
     : title_(std::move(title)) {
+    g_current = this;
     name_ = argc > 0 ? argv[0] : "lesson";
     if (size_t slash = name_.rfind('/'); slash != std::string::npos) name_ = name_.substr(slash + 1);
 
@@ -97,7 +101,12 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
     clockStart_ = clockSeconds();
 }
 
-App::~App() { context_.reset(); }
+App::~App() {
+    context_.reset();
+    if (g_current == this) g_current = nullptr;
+}
+
+double App::wallClock() const { return clockSeconds() - clockStart_; }
 
 int App::width() const { return context_ ? context_->width() : options_.width; }
 int App::height() const { return context_ ? context_->height() : options_.height; }
@@ -122,6 +131,12 @@ double App::knobNumber(const std::string& name) const {
 }
 
 bool App::knobOn(const std::string& name) const { return knob(name) == "on"; }
+
+glm::vec3 App::knobVec3(const std::string& name) const {
+    std::vector<double> v;
+    if (!parseNumberList(knob(name), v, 3)) return glm::vec3(0.0f);
+    return glm::vec3(float(v[0]), float(v[1]), float(v[2]));
+}
 
 int App::fail(const std::string& message) {
     std::fprintf(stderr, "%s: %s\n", name_.c_str(), message.c_str());

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "args.hpp"
 
 // Each lesson target defines OGL_LESSON_DIR (its source folder, the last place files are
@@ -37,6 +39,8 @@ public:
     // Simulated time headless (frame × dt), the clock in a window unless --dt is given.
     double time() const { return time_; }
     double deltaTime() const { return deltaTime_; }
+    // Real seconds since the App started, whatever the backend (for timing, never for animation).
+    double wallClock() const;
     int frameIndex() const { return frameIndex_; }
     int width() const;
     int height() const;
@@ -52,12 +56,17 @@ public:
     const std::string& knob(const std::string& name) const;
     double knobNumber(const std::string& name) const;
     bool knobOn(const std::string& name) const;
+    glm::vec3 knobVec3(const std::string& name) const;  // a Knob::vec3
 
     // Prints "<lesson>: message" and makes the exit status 1; returns 1 for `return app.fail(...)`.
     int fail(const std::string& message);
     // 0 when everything went well (including --help), 2 for bad flags, 1 for anything else.
     int exitCode() const;
     const std::string& name() const { return name_; }
+    bool hasKnob(const std::string& name) const { return options_.knobs.count(name) > 0; }
+
+    // The App of this process, for the text's global helpers (computeMatricesFromInputs).
+    static App* current();
 
 private:
     void endFrame();

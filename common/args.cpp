@@ -51,13 +51,21 @@ Knob Knob::number(std::string name, double def, std::string help, double min, do
     return k;
 }
 
-Knob Knob::text(std::string name, std::string def, std::string help) {
+Knob Knob::text(std::string name, std::string def, std::string help, std::function<bool(const std::string&)> valid) {
     Knob k;
+    k.valid = std::move(valid);
     k.kind = Kind::Text;
     k.name = std::move(name);
     k.defaultValue = std::move(def);
     k.help = std::move(help);
     return k;
+}
+
+Knob Knob::vec3(std::string name, std::string def, std::string help) {
+    return text(std::move(name), std::move(def), std::move(help) + ", as x,y,z", [](const std::string& v) {
+        std::vector<double> xyz;
+        return parseNumberList(v, xyz, 3);
+    });
 }
 
 bool parseNumber(const std::string& s, double& out) {
@@ -252,6 +260,9 @@ ParseResult parseArgs(const std::vector<std::string>& args, const std::vector<Kn
                             formatNumber(knob->max) + ", got '" + v + "'";
                     ok = false;
                 }
+            } else if (ok && knob->kind == Knob::Kind::Text && knob->valid && !knob->valid(v)) {
+                error = arg + " expects " + knob->help + ", got '" + v + "'";
+                ok = false;
             }
             if (ok) o.knobs[knob->name] = v;
         }

@@ -1,6 +1,7 @@
 // Command line of every lesson: the shared flags (DESIGN §4) and each lesson's own knobs.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,12 +20,16 @@ struct Knob {
     std::string help;
     std::vector<std::string> choices;  // Choice: the allowed values
     double min = 0, max = 0;           // Number: inclusive range
+    std::function<bool(const std::string&)> valid;  // Text: checked while parsing, when set
 
     static Knob flag(std::string name, std::string help);
     static Knob choice(std::string name, std::string def, std::string help, std::vector<std::string> choices);
     static Knob number(std::string name, double def, std::string help, double min, double max);
-    // Free text, checked by the lesson (e.g. a list of numbers).
-    static Knob text(std::string name, std::string def, std::string help);
+    // Free text (e.g. a list of numbers); `valid`, when given, rejects malformed values.
+    static Knob text(std::string name, std::string def, std::string help,
+                     std::function<bool(const std::string&)> valid = nullptr);
+    // Three numbers "x,y,z" (a position, a colour).
+    static Knob vec3(std::string name, std::string def, std::string help);
 };
 
 struct Options {

@@ -9,6 +9,7 @@
 using namespace glm;
 
 #include "common/app.hpp"
+#include "common/cube.hpp"
 #include "common/shader.hpp"
 
 // A float in [0, 1) from the generator, the same on every standard library.
@@ -48,24 +49,9 @@ int main(int argc, char** argv) {
     glm::mat4 Model = glm::mat4(1.0f);
     glm::mat4 MVP = Projection * View * Model;
 
-    // Our vertices. Three consecutive floats give a 3D vertex; three consecutive vertices give
-    // a triangle. A cube has 6 faces with 2 triangles each, so this makes 6*2=12 triangles,
-    // and 12*3 vertices. The text's array is cut short and partly wrong (lessons.md L4,
-    // Appendix A); this is the complete cube, every triangle wound counter-clockwise.
-    static const GLfloat g_vertex_buffer_data[] = {
-        -1.0f,-1.0f,-1.0f, -1.0f,-1.0f, 1.0f, -1.0f, 1.0f, 1.0f,
-         1.0f, 1.0f,-1.0f, -1.0f,-1.0f,-1.0f, -1.0f, 1.0f,-1.0f,
-         1.0f,-1.0f, 1.0f, -1.0f,-1.0f,-1.0f,  1.0f,-1.0f,-1.0f,
-         1.0f, 1.0f,-1.0f,  1.0f,-1.0f,-1.0f, -1.0f,-1.0f,-1.0f,
-        -1.0f,-1.0f,-1.0f, -1.0f, 1.0f, 1.0f, -1.0f, 1.0f,-1.0f,
-         1.0f,-1.0f, 1.0f, -1.0f,-1.0f, 1.0f, -1.0f,-1.0f,-1.0f,
-        -1.0f, 1.0f, 1.0f, -1.0f,-1.0f, 1.0f,  1.0f,-1.0f, 1.0f,
-         1.0f, 1.0f, 1.0f,  1.0f,-1.0f,-1.0f,  1.0f, 1.0f,-1.0f,
-         1.0f,-1.0f,-1.0f,  1.0f, 1.0f, 1.0f,  1.0f,-1.0f, 1.0f,
-         1.0f, 1.0f, 1.0f,  1.0f, 1.0f,-1.0f, -1.0f, 1.0f,-1.0f,
-         1.0f, 1.0f, 1.0f, -1.0f, 1.0f,-1.0f, -1.0f, 1.0f, 1.0f,
-         1.0f, 1.0f, 1.0f, -1.0f, 1.0f, 1.0f,  1.0f,-1.0f, 1.0f,
-    };
+    // Our vertices: 12 triangles, 12*3 vertices, in common/cube.hpp (lessons 5 and 6 reuse
+    // them). The text's array is cut short and partly wrong; that one is complete.
+    using ogl::cube::g_vertex_buffer_data;
 
     // One colour for each vertex. The text lists 36 colours "generated randomly"; the
     // exercise asks for our own: random from --seed, or from the vertex position.
