@@ -3,7 +3,9 @@
 #include <GL/glew.h>
 #include <GLFW/glfw3.h>  // key codes only
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +33,7 @@ static App* g_current = nullptr;
 App* App::current() { return g_current; }
 
 App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, const char* lessonDir)
-    : title_(std::move(title)) {
+    : title_(std::move(title)), knobs_(knobs) {
     g_current = this;
     name_ = argc > 0 ? argv[0] : "lesson";
     if (size_t slash = name_.rfind('/'); slash != std::string::npos) name_ = name_.substr(slash + 1);
@@ -74,15 +76,18 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
     config.height = options_.height;
     config.samples = options_.msaa >= 0 ? options_.msaa : (window ? 4 : 0);
     config.title = title_;
+    config.vsync = !options_.benchmark;
     std::string error;
     context_ = createContext(config, error);
     if (!context_) {
         fail(error);
         return;
     }
-    framesWanted_ = options_.frames > 0 ? options_.frames : (window ? 0 : 1);
+    framesWanted_ = options_.frames > 0 ? options_.frames : options_.benchmark ? kBenchmarkFrames : (window ? 0 : 1);
+    if (options_.benchmark || options_.stats) passes_.enable();
     realClock_ = window && !options_.dtGiven;
 
+    resetGLErrorCount();
     bool debug = installGLDebugOutput(options_.verbose);
     if (options_.verbose) {
         auto str = [](GLenum e) {
@@ -99,9 +104,80 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
     glViewport(0, 0, width(), height());
     checkGLErrors();
     clockStart_ = clockSeconds();
+    frameStart_ = clockStart_;
+}
+
+// One line per frame, once the GPU times of its passes are in (a few frames later).
+void App::printStats(bool all) {
+    for (; nextStatsFrame_ < frameIndex_ + (all ? 1 : 0); ++nextStatsFrame_) {
+        if (!all && !passes_.frameComplete(nextStatsFrame_)) break;
+        std::printf("stats: frame %d: %s\n", nextStatsFrame_, passes_.describeFrame(nextStatsFrame_).c_str());
+    }
+}
+
+static std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+static std::string jsonNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", std::isfinite(v) ? v : 0.0);
+    return buf;
+}
+
+// The one JSON line of --benchmark (DESIGN §7): medians over the timed frames, in ms.
+void App::printBenchmark() const {
+    int warmup = options_.warmup;
+    std::vector<double> timed(frameMs_.begin() + std::min<size_t>(size_t(warmup), frameMs_.size()), frameMs_.end());
+    const GLubyte* renderer = glGetString(GL_RENDERER);
+    std::string json = "{\"lesson\":" + jsonString(name_);
+    json += ",\"variant\":" + jsonString(hasKnob("variant") ? knob("variant") : "");
+    json += ",\"backend\":" + jsonString(backendName(options_.backend));
+    json += ",\"renderer\":" + jsonString(renderer ? reinterpret_cast<const char*>(renderer) : "?");
+    json += ",\"size\":[" + std::to_string(width()) + "," + std::to_string(height()) + "]";
+    json += ",\"frames\":" + std::to_string(timed.size()) + ",\"warmup\":" + std::to_string(warmup);
+    json += ",\"frame_ms\":{\"median\":" + jsonNumber(percentile(timed, 0.5)) +
+            ",\"p95\":" + jsonNumber(percentile(timed, 0.95)) + ",\"min\":" + jsonNumber(percentile(timed, 0)) +
+            ",\"max\":" + jsonNumber(percentile(timed, 1)) + "}";
+    json += ",\"passes\":{";
+    bool first = true;
+    for (const PassTimer::PassStats& p : passes_.passes()) {
+        std::vector<double> cpu, gpu;
+        for (const PassTimer::Sample& s : p.samples)
+            if (s.frame >= warmup) {
+                cpu.push_back(s.cpuMs);
+                if (s.gpuMs >= 0) gpu.push_back(s.gpuMs);
+            }
+        if (cpu.empty()) continue;
+        json += std::string(first ? "" : ",") + jsonString(p.name) + ":{\"cpu_ms\":" + jsonNumber(percentile(cpu, 0.5)) +
+                ",\"gpu_ms\":" + (gpu.empty() ? std::string("null") : jsonNumber(percentile(gpu, 0.5))) + ",\"frames\":" + std::to_string(cpu.size()) + "}";
+        first = false;
+    }
+    json += "},\"settings\":{\"msaa\":" + std::to_string(context_ ? context_->samples() : 0);
+    for (const Knob& k : knobs_) {
+        const std::string& v = knob(k.name);
+        double d;
+        bool number = k.kind == Knob::Kind::Number && parseNumber(v, d);
+        json += "," + jsonString(k.name) + ":" + (number ? v : jsonString(v));
+    }
+    json += "}}";
+    std::printf("%s\n", json.c_str());
+    std::fflush(stdout);
 }
 
 App::~App() {
+    if (context_) passes_.collect(true);  // deletes the timer queries while the context lives
     context_.reset();
     if (g_current == this) g_current = nullptr;
 }
@@ -145,8 +221,8 @@ int App::fail(const std::string& message) {
 }
 
 int App::exitCode() const {
-    if (exitCode_ != 0) return exitCode_;
-    if (context_) checkGLErrors();  // errors in the lesson's clean-up count too
+    if (exitCode_ != 0 || !context_) return exitCode_;
+    checkGLErrors();  // errors in the lesson's clean-up count too
     if (glErrorCount() > 0) {
         std::fprintf(stderr, "%s: %d GL error(s)\n", name_.c_str(), glErrorCount());
         return 1;
@@ -160,6 +236,8 @@ bool App::frame() {
     if (stop_) return false;
     ++frameIndex_;
     setGLErrorFrame(frameIndex_);
+    passes_.beginFrame(frameIndex_);
+    if (options_.stats) printStats(false);
     double t = realClock_ ? clockSeconds() - clockStart_ : frameIndex_ * options_.dt;
     deltaTime_ = frameIndex_ == 0 ? options_.dt : t - time_;
     time_ = t;
@@ -180,6 +258,7 @@ bool App::saveScreenshot(const std::string& path) {
 }
 
 void App::endFrame() {
+    passes_.end();  // a pass left open by the last statement of the loop
     checkGLErrors();
     bool last = (framesWanted_ > 0 && frameIndex_ + 1 >= framesWanted_) || context_->closeRequested();
     if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F12)) {
@@ -189,9 +268,18 @@ void App::endFrame() {
     }
     if (last && !options_.screenshot.empty()) saveScreenshot(options_.screenshot);
     context_->present();
+    if (options_.benchmark) {
+        glFinish();  // the frame's time includes the GPU's work
+        double now = clockSeconds();
+        frameMs_.push_back((now - frameStart_) * 1000.0);
+        frameStart_ = now;
+    }
     checkGLErrors();
     if (last) {
         stop_ = true;
+        passes_.collect(true);
+        if (options_.stats) printStats(true);
+        if (options_.benchmark) printBenchmark();
         if (context_->headless() && options_.screenshot.empty() && options_.frames == 0)
             std::printf("%s: rendered %d frame headless (%s); add --screenshot F.png to keep it\n", name_.c_str(),
                         frameIndex_ + 1, backendName(options_.backend));

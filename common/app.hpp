@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "args.hpp"
+#include "passes.hpp"
 
 // Each lesson target defines OGL_LESSON_DIR (its source folder, the last place files are
 // looked for). The default argument below expands in the lesson, so it sees the lesson's value.
@@ -52,6 +53,10 @@ public:
     const Options& options() const { return options_; }
     uint32_t seed() const { return options_.seed; }
     bool verbose() const { return options_.verbose; }
+    // Opens a named pass for its scope: `auto pass = app.pass("scene");` (timed with
+    // --stats/--benchmark, free otherwise). Open only the passes the scene needs.
+    Pass pass(const char* name) { return Pass(&passes_, name); }
+
     // A lesson knob by name: its text, as a number, or whether a Flag is on.
     const std::string& knob(const std::string& name) const;
     double knobNumber(const std::string& name) const;
@@ -71,9 +76,16 @@ public:
 private:
     void endFrame();
     bool saveScreenshot(const std::string& path);
+    void printStats(bool all);
+    void printBenchmark() const;
 
     std::string name_, title_;
     Options options_;
+    std::vector<Knob> knobs_;
+    PassTimer passes_;
+    std::vector<double> frameMs_;  // wall time of every frame, with --benchmark
+    double frameStart_ = 0;
+    int nextStatsFrame_ = 0;
     std::unique_ptr<Context> context_;
     int exitCode_ = 0;
     int frameIndex_ = -1;

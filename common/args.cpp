@@ -166,6 +166,15 @@ ParseResult parseArgs(const std::vector<std::string>& args, const std::vector<Kn
         } else if (arg == "--verbose") {
             ok = noValue();
             o.verbose = true;
+        } else if (arg == "--benchmark") {
+            ok = noValue();
+            o.benchmark = true;
+        } else if (arg == "--stats") {
+            ok = noValue();
+            o.stats = true;
+        } else if (arg == "--warmup") {
+            ok = p.value(arg, inlineValue, hasInline, v) && intInRange(arg, v, 0, 100000000, n, error);
+            if (ok) o.warmup = int(n);
         } else if (arg == "--gpu") {
             ok = noValue();
             o.gpu = true;
@@ -275,6 +284,11 @@ ParseResult parseArgs(const std::vector<std::string>& args, const std::vector<Kn
         r.error = "--gpu and --software exclude each other";
         return r;
     }
+    if (o.benchmark && o.warmup >= (o.frames > 0 ? o.frames : kBenchmarkFrames)) {
+        r.error = "--warmup " + std::to_string(o.warmup) + " leaves none of the " +
+                  std::to_string(o.frames > 0 ? o.frames : kBenchmarkFrames) + " frames to time";
+        return r;
+    }
     if (o.gpu && o.backend == Backend::OSMesa) {
         r.error = "--gpu needs --backend egl or window (OSMesa always renders in software)";
         return r;
@@ -322,6 +336,9 @@ std::string usage(const std::string& program, const std::string& title, const st
     line("--screenshot F.png", "write the last frame as PNG (F12 in a window too)");
     line("--assets DIR", "load the lesson's files from DIR first");
     line("--seed N", "seed of every random number (default 1)");
+    line("--benchmark", "time the frames, print one JSON line (default 330 frames)");
+    line("--warmup W", "frames not timed by --benchmark (default 30)");
+    line("--stats", "print the passes of each frame with their CPU/GPU times");
     line("--verbose", "print context and renderer details");
     line("--help", "this text");
     return s.str();

@@ -32,6 +32,8 @@ struct Knob {
     static Knob vec3(std::string name, std::string def, std::string help);
 };
 
+constexpr int kBenchmarkFrames = 330;  // --benchmark without --frames
+
 struct Options {
     Backend backend = Backend::Egl;
     bool gpu = false, software = false;
@@ -44,6 +46,8 @@ struct Options {
     std::string assets;
     uint32_t seed = 1;
     bool help = false, verbose = false;
+    bool benchmark = false, stats = false;
+    int warmup = 30;  // --benchmark: frames not timed
     std::map<std::string, std::string> knobs;  // every knob, with its default when not given
 };
 

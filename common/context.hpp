@@ -16,6 +16,7 @@ struct ContextConfig {
     bool gpu = false, software = false, verbose = false;
     int width = 1024, height = 768;
     int samples = 0;
+    bool vsync = true;  // window only; off for --benchmark
     std::string title;
 };
 
@@ -38,6 +39,7 @@ public:
     // Where the GLFW window is, for common/controls; nullptr headless.
     virtual void* nativeWindow() { return nullptr; }
     virtual std::string description() const = 0;
+    virtual int samples() const = 0;
 };
 
 std::unique_ptr<Context> createContext(const ContextConfig& config, std::string& error);

@@ -49,7 +49,7 @@ namespace {
 class HeadlessContext : public Context {
 public:
     std::unique_ptr<NativeContext> native;
-    int w = 0, h = 0, samples = 0;
+    int w = 0, h = 0, sampleCount = 0;
     GLuint drawFbo = 0, resolveFbo = 0;  // resolveFbo == drawFbo without MSAA
     GLuint renderbuffers[4] = {0, 0, 0, 0};
 
@@ -65,8 +65,8 @@ public:
     bool createFramebuffers(std::string& error) {
         GLint maxSamples = 0;
         glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-        if (samples > maxSamples) {
-            error = "--msaa " + std::to_string(samples) + ": this renderer offers at most " +
+        if (sampleCount > maxSamples) {
+            error = "--msaa " + std::to_string(sampleCount) + ": this renderer offers at most " +
                     std::to_string(maxSamples) + " samples";
             return false;
         }
@@ -82,9 +82,9 @@ public:
             glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
             return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
         };
-        bool ok = make(renderbuffers[0], renderbuffers[1], samples, drawFbo);
+        bool ok = make(renderbuffers[0], renderbuffers[1], sampleCount, drawFbo);
         resolveFbo = drawFbo;
-        if (ok && samples > 0) ok = make(renderbuffers[2], renderbuffers[3], 0, resolveFbo);
+        if (ok && sampleCount > 0) ok = make(renderbuffers[2], renderbuffers[3], 0, resolveFbo);
         glBindRenderbuffer(GL_RENDERBUFFER, 0);
         glBindFramebuffer(GL_FRAMEBUFFER, drawFbo);
         glViewport(0, 0, w, h);
@@ -99,9 +99,10 @@ public:
     bool closeRequested() override { return false; }
     bool keyPressedOnce(int) override { return false; }
     std::string description() const override { return native->description; }
+    int samples() const override { return sampleCount; }
 
     void present() override {
-        if (samples > 0) resolve();
+        if (sampleCount > 0) resolve();
         glFlush();
     }
 
@@ -117,7 +118,7 @@ public:
     }
 
     bool readPixels(std::vector<uint8_t>& rgba) override {
-        if (samples > 0) resolve();
+        if (sampleCount > 0) resolve();
         return readFramebuffer(resolveFbo, w, h, rgba);
     }
 
@@ -161,7 +162,7 @@ std::unique_ptr<Context> createHeadlessContext(const ContextConfig& config, std:
     auto c = std::make_unique<HeadlessContext>();
     c->w = config.width;
     c->h = config.height;
-    c->samples = config.samples;
+    c->sampleCount = config.samples;
     c->native = config.backend == Backend::OSMesa ? makeOSMesaContext(config, error) : makeEglContext(config, error);
     if (!c->native) return nullptr;
     if (!loadGL(true, config.gpu, error)) {

@@ -18,6 +18,7 @@ void onGlfwError(int code, const char* description) {
 class WindowContext : public Context {
 public:
     GLFWwindow* window = nullptr;
+    int samples_ = 0;
     bool keyWasDown[GLFW_KEY_LAST + 1] = {};
 
     ~WindowContext() override {
@@ -54,6 +55,7 @@ public:
         return readFramebufferTopDown(0, true, width(), height(), rgba);
     }
     void* nativeWindow() override { return window; }
+    int samples() const override { return samples_; }
     std::string description() const override { return "window (GLFW " + std::string(glfwGetVersionString()) + ")"; }
 };
 
@@ -81,7 +83,8 @@ std::unique_ptr<Context> createWindowContext(const ContextConfig& config, std::s
         return nullptr;
     }
     glfwMakeContextCurrent(c->window);
-    glfwSwapInterval(1);
+    glfwSwapInterval(config.vsync ? 1 : 0);
+    c->samples_ = config.samples;
     // The text's glfwEnable(GLFW_STICKY_KEYS): a press between two polls is not lost.
     glfwSetInputMode(c->window, GLFW_STICKY_KEYS, GLFW_TRUE);
     if (!loadGL(false, config.gpu, error)) return nullptr;

@@ -77,4 +77,6 @@ void checkGLErrors() {
 
 int glErrorCount() { return g_errors; }
 
+void resetGLErrorCount() { g_errors = g_errorsAtLastCheck = 0; }
+
 }  // namespace ogl

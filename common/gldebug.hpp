@@ -15,8 +15,9 @@ void setGLErrorFrame(int frame);
 // Drains glGetError and counts what the callback did not already see. Call once a frame.
 void checkGLErrors();
 
-// Every GL error seen so far.
+// Every GL error seen since the last reset (each App resets it when it starts).
 int glErrorCount();
+void resetGLErrorCount();
 
 const char* glErrorName(GLenum error);
 

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     glBindVertexArray(VertexArrayID);
 
     while (app.frame()) {
+        auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         // Draw here.
     }

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     // The text's do { ... glfwSwapBuffers(); } while (no ESC && window open): app.frame()
     // swaps, polls the keyboard and returns false on ESC or when the window closes.
     while (app.frame()) {
+        auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT);
         // Draw nothing, see you in tutorial 2 !
     }

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
 
     while (app.frame()) {
+        auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT);
 
         // Use our shader

@@ -107,6 +107,7 @@ int main(int argc, char** argv) {
 
     bool animate = app.knobOn("animate-colors");
     while (app.frame()) {
+        auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
         if (animate) {  // new colours each frame, a smooth wave from each vertex's own phase

@@ -53,14 +53,13 @@ TEST(Lesson, MalformedValueExitsWithTwo) {
     EXPECT_TRUE(contains(run.output, "--projection expects perspective|ortho, got 'fisheye'")) << run.output;
 }
 
-TEST(Lesson, HelpListsTheLessonKnobsAndOnlyFlagsThatWork) {
+TEST(Lesson, HelpListsTheLessonKnobsAndTheSharedFlags) {
     LessonRun run = runCommand(lessonPath("tutorial04_colored_cube") + " --help");
     EXPECT_EQ(run.exitCode, 0);
     for (const char* flag : {"--colors random|position", "--animate-colors", "--depth-test on|off", "--cull none|back",
-                             "--with-triangle", "--backend", "--msaa", "--screenshot"})
+                             "--with-triangle", "--backend", "--msaa", "--screenshot", "--benchmark", "--warmup",
+                             "--stats"})
         EXPECT_TRUE(contains(run.output, flag)) << flag << "\n" << run.output;
-    EXPECT_FALSE(contains(run.output, "--benchmark"));
-    EXPECT_FALSE(contains(run.output, "--stats"));
 }
 
 TEST(Lesson, AssetsFolderMustExist) {

@@ -6,6 +6,8 @@
 #include "common/app.hpp"
 #include "common/gldebug.hpp"
 
+#include <algorithm>
+
 namespace {
 struct Argv {
     std::vector<std::string> args;
@@ -99,4 +101,59 @@ TEST(App, KnobsReadBackByName) {
     EXPECT_DOUBLE_EQ(app.knobNumber("power"), 12.5);
     EXPECT_TRUE(app.knobOn("shiny"));
     EXPECT_EQ(app.knob("mode"), "a");
+}
+
+TEST(App, BenchmarkPrintsOneJsonLineWithThePassesThatRan) {
+    Argv a({"app_test", "--backend", "egl", "--software", "--size", "16x8", "--benchmark", "--frames", "6",
+            "--warmup", "2", "--mode", "b"});
+    ::testing::internal::CaptureStdout();
+    {
+        ogl::App app(a.argc(), a.argv(), "test", {ogl::Knob::choice("mode", "a", "m", {"a", "b"})});
+        ASSERT_TRUE(app.ok());
+        while (app.frame()) {
+            { auto p = app.pass("always"); glClear(GL_COLOR_BUFFER_BIT); }
+            if (app.frameIndex() == 4) { auto p = app.pass("once"); glClear(GL_COLOR_BUFFER_BIT); }
+        }
+        EXPECT_EQ(app.exitCode(), 0);
+    }
+    std::string out = ::testing::internal::GetCapturedStdout();
+    size_t start = out.rfind("{\"lesson\":");
+    ASSERT_NE(start, std::string::npos) << out;
+    std::string json = out.substr(start);
+    EXPECT_EQ(json.back(), '\n');
+    EXPECT_EQ(std::count(json.begin(), json.end(), '\n'), 1);
+    for (const char* key : {"\"lesson\":\"app_test\"", "\"variant\":\"\"", "\"backend\":\"egl\"", "\"renderer\":\"llvmpipe",
+                            "\"size\":[16,8]", "\"frames\":4", "\"warmup\":2", "\"frame_ms\":{\"median\":",
+                            "\"p95\":", "\"always\":{\"cpu_ms\":", "\"frames\":4}", "\"once\":{\"cpu_ms\":",
+                            "\"frames\":1}", "\"settings\":{\"msaa\":0,\"mode\":\"b\"}"})
+        EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+}
+
+TEST(App, StatsListOnlyThePassesOpenedInEachFrame) {
+    Argv a({"app_test", "--backend", "egl", "--software", "--size", "16x8", "--stats", "--frames", "3"});
+    ::testing::internal::CaptureStdout();
+    {
+        ogl::App app(a.argc(), a.argv(), "test");
+        ASSERT_TRUE(app.ok());
+        while (app.frame()) {
+            if (app.frameIndex() != 1) { auto p = app.pass("scene"); glClear(GL_COLOR_BUFFER_BIT); }
+        }
+    }
+    std::string out = ::testing::internal::GetCapturedStdout();
+    EXPECT_NE(out.find("stats: frame 0: scene "), std::string::npos) << out;
+    EXPECT_NE(out.find("stats: frame 1: no passes\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("stats: frame 2: scene "), std::string::npos) << out;
+}
+
+TEST(App, WithoutStatsOrBenchmarkPassesIssueNoQueries) {
+    Argv a({"app_test", "--backend", "egl", "--software", "--size", "8x8", "--frames", "2"});
+    ogl::App app(a.argc(), a.argv(), "test");
+    ASSERT_TRUE(app.ok());
+    while (app.frame()) {
+        auto p = app.pass("scene");
+        GLint current = -1;
+        glGetQueryiv(GL_TIME_ELAPSED, GL_CURRENT_QUERY, &current);
+        EXPECT_EQ(current, 0);
+    }
+    EXPECT_EQ(app.exitCode(), 0);
 }

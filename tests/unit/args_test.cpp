@@ -131,3 +131,14 @@ TEST(Args, NumberListParsesExactlyTheExpectedCount) {
     EXPECT_FALSE(ogl::parseNumberList("1,a", v));
     EXPECT_FALSE(ogl::parseNumberList("", v));
 }
+
+TEST(Args, BenchmarkFlags) {
+    auto r = parse({"--benchmark", "--warmup", "5", "--stats"});
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(r.options.benchmark);
+    EXPECT_TRUE(r.options.stats);
+    EXPECT_EQ(r.options.warmup, 5);
+    EXPECT_FALSE(parse({"--benchmark", "--frames", "10", "--warmup", "10"}).ok);
+    EXPECT_FALSE(parse({"--benchmark", "--warmup", "330"}).ok);
+    EXPECT_TRUE(parse({"--benchmark", "--warmup", "329"}).ok);
+}

@@ -1,0 +1,110 @@
+#include "passes.hpp"
+
+#include <GL/glew.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace ogl {
+
+static double nowMs() {
+    using namespace std::chrono;
+    return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+PassTimer::~PassTimer() {
+    // The context may already be gone; the App deletes the queries through collect(true) first.
+}
+
+void PassTimer::beginFrame(int frame) {
+    frame_ = frame;
+    if (enabled_) collect(false);
+}
+
+void PassTimer::begin(const char* name) {
+    if (open_ >= 0) end();  // passes do not nest: GL_TIME_ELAPSED queries cannot
+    size_t index = 0;
+    while (index < passes_.size() && passes_[index].name != name) ++index;
+    if (index == passes_.size()) passes_.push_back({name, {}});
+    open_ = int(index);
+    Sample s;
+    s.frame = frame_;
+    s.startMs = nowMs();
+    passes_[index].samples.push_back(s);
+    GLuint query;
+    if (freeQueries_.empty()) {
+        glGenQueries(1, &query);
+    } else {
+        query = freeQueries_.back();
+        freeQueries_.pop_back();
+    }
+    pending_.push_back({query, index, passes_[index].samples.size() - 1});
+    glBeginQuery(GL_TIME_ELAPSED, query);
+    openStart_ = nowMs();
+}
+
+void PassTimer::end() {
+    if (open_ < 0) return;
+    glEndQuery(GL_TIME_ELAPSED);
+    passes_[size_t(open_)].samples.back().cpuMs = nowMs() - openStart_;
+    open_ = -1;
+}
+
+void PassTimer::collect(bool wait) {
+    if (open_ >= 0) end();
+    size_t kept = 0;
+    for (size_t i = 0; i < pending_.size(); ++i) {
+        Pending& p = pending_[i];
+        GLint available = GL_FALSE;
+        if (!wait) glGetQueryObjectiv(p.query, GL_QUERY_RESULT_AVAILABLE, &available);
+        if (wait || available) {
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(p.query, GL_QUERY_RESULT, &ns);
+            Sample& s = passes_[p.pass].samples[p.sample];
+            double ms = double(ns) / 1e6;
+            if (ms <= nowMs() - s.startMs + 1.0) s.gpuMs = ms;
+            else ++rejected_;
+            freeQueries_.push_back(p.query);
+        } else {
+            pending_[kept++] = p;
+        }
+    }
+    pending_.resize(kept);
+    if (wait && !freeQueries_.empty()) {
+        glDeleteQueries(GLsizei(freeQueries_.size()), freeQueries_.data());
+        freeQueries_.clear();
+    }
+}
+
+bool PassTimer::frameComplete(int frame) const {
+    for (const Pending& p : pending_)
+        if (passes_[p.pass].samples[p.sample].frame == frame) return false;
+    return true;
+}
+
+std::string PassTimer::describeFrame(int frame) const {
+    std::string out;
+    char buf[160];
+    for (const PassStats& p : passes_)
+        for (const Sample& s : p.samples)
+            if (s.frame == frame) {
+                if (s.gpuMs >= 0)
+                    std::snprintf(buf, sizeof buf, "%s%s %.3f/%.3f ms", out.empty() ? "" : ", ", p.name.c_str(),
+                                  s.cpuMs, s.gpuMs);
+                else
+                    std::snprintf(buf, sizeof buf, "%s%s %.3f/- ms", out.empty() ? "" : ", ", p.name.c_str(), s.cpuMs);
+                out += buf;
+            }
+    return out.empty() ? "no passes" : out;
+}
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) return 0;
+    std::sort(values.begin(), values.end());
+    size_t rank = size_t(std::ceil(p * double(values.size())));
+    return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+}  // namespace ogl
