@@ -1,0 +1,70 @@
+// Texture loaders of lesson 5 (BMP, TGA, DDS), with the CPU decoders they are built on.
+//
+// Orientation convention: every loader produces a texture whose row 0 (t = 0) is the BOTTOM row
+// of the picture, as OpenGL expects. The same picture saved as BMP, TGA or DDS therefore renders
+// the same with the same UVs, UV (0,0) being the bottom-left corner of the picture.
+//  - BMP: bottom-up rows go up as they are; a top-down BMP (negative height) is flipped.
+//  - TGA: the origin bits of the descriptor are honoured (bit 5: top or bottom, bit 4: right-to-left).
+//  - DDS: stored top row first (DirectX), so the loader flips it: uncompressed levels by rows, DXT
+//    levels by reversing the block rows and the pixel rows inside each block. That is exact when a
+//    level's height is a multiple of 4 or below 4; when any level is taller than 4 and not a multiple
+//    of 4, the whole chain is decoded on the CPU, flipped and uploaded as RGBA8.
+// The text instead flips V in the UVs for DDS ("反转UV坐标"); with these loaders no UV change is needed.
+//
+// Failures: the loaders return 0 after printing one line "path: reason" to stderr. They leave the
+// GL pixel-store state, GL_PIXEL_UNPACK_BUFFER_BINDING, GL_ACTIVE_TEXTURE and the 2D texture
+// binding as they found them.
+#pragma once
+#include <GL/glew.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ogl {
+
+// A decoded picture in GL row order: data's first row is the BOTTOM row of the picture (t = 0).
+// Rows are tightly packed (width * channels bytes).
+struct Pixels {
+    int width = 0, height = 0;
+    int channels = 0;  // 3 = RGB, 4 = RGBA
+    std::vector<uint8_t> data;
+};
+
+// CPU-only parsers (no GL). They never read outside [data, data + size) and return false with a
+// one-line reason in `error` (without a file name; the loaders add it). Each side is at most
+// kMaxTextureSide.
+constexpr int kMaxTextureSide = 16384;
+bool decodeBMP(const uint8_t* data, size_t size, Pixels& out, std::string& error);
+bool decodeTGA(const uint8_t* data, size_t size, Pixels& out, std::string& error);
+
+struct DdsImage {
+    enum class Format { DXT1, DXT3, DXT5, RGB8, RGBA8 };
+    Format format = Format::RGBA8;
+    int width = 0, height = 0;
+    struct Level {
+        int width, height;
+        std::vector<uint8_t> bytes;  // DXT blocks, or tightly packed RGB8/RGBA8 rows
+    };
+    std::vector<Level> levels;  // already in GL row order (bottom first); level i is max(1, size >> i)
+};
+// Uncompressed DDS (16/24/32 bits with masks) comes out as RGB8 or RGBA8; DXT chains that cannot
+// be flipped exactly (see above) come out decompressed as RGBA8.
+bool decodeDDS(const uint8_t* data, size_t size, DdsImage& out, std::string& error);
+
+// CPU DXT decoder: `blocks` holds ((width+3)/4) * ((height+3)/4) blocks; `rgba` receives
+// width * height * 4 bytes in the blocks' row order (top row first, as stored in a DDS file).
+// False when the format is not DXT, a side is not in 1..kMaxTextureSide or size is too small.
+bool decompressDXT(DdsImage::Format format, const uint8_t* blocks, size_t size, int width, int height,
+                   std::vector<uint8_t>& rgba);
+
+}  // namespace ogl
+
+// The text's loaders. Files are found with ogl::findResource (next to the executable, --assets, ...).
+// BMP and TGA get GL_REPEAT, trilinear filtering and glGenerateMipmap; DDS keeps the levels it has.
+GLuint loadBMP_custom(const char* imagepath);
+// The text's name: it used GLFW 2's glfwLoadTexture2D, which GLFW 3 removed; this is our own decoder.
+GLuint loadTGA_glfw(const char* imagepath);
+inline GLuint loadTGA(const char* imagepath) { return loadTGA_glfw(imagepath); }
+GLuint loadDDS(const char* imagepath);
