@@ -4,16 +4,19 @@ file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM unit_sources ${CMAKE_CURRENT_SOURCE_DIR}/app_test.cpp)
 add_executable(unit_tests ${unit_sources})
 target_link_libraries(unit_tests PRIVATE ogl_common GTest::gtest_main)
+find_package(tinyobjloader REQUIRED)
+target_link_libraries(unit_tests PRIVATE tinyobjloader::tinyobjloader)
+add_dependencies(unit_tests assetgen)  # the assetgen tests run it
 target_compile_options(unit_tests PRIVATE ${OGL_WARNINGS})
 target_compile_definitions(unit_tests PRIVATE OGL_BUILD_DIR="${CMAKE_BINARY_DIR}"
                                               OGL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests
-  PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe" LABELS unit
+  PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 30)
 
 add_executable(app_tests app_test.cpp)
 target_link_libraries(app_tests PRIVATE ogl_common GTest::gtest_main)
 target_compile_options(app_tests PRIVATE ${OGL_WARNINGS})
 gtest_discover_tests(app_tests
-  PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe" LABELS unit
+  PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,15 @@
+# Fails when `assetgen --list` and OGL_ASSET_FILES in tools/CMakeLists.txt name different files,
+# so the build never forgets to track (or copy) an asset.
+execute_process(COMMAND ${ASSETGEN} --list OUTPUT_VARIABLE listed RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "assetgen --list failed: ${rc}")
+endif()
+string(REPLACE "\n" ";" listed "${listed}")
+list(REMOVE_ITEM listed "")
+list(SORT listed)
+set(expected ${EXPECTED})
+list(SORT expected)
+if(NOT listed STREQUAL expected)
+  message(FATAL_ERROR "assetgen --list gives '${listed}' but tools/CMakeLists.txt OGL_ASSET_FILES is '${expected}'")
+endif()
+message(STATUS "assetgen lists exactly the files CMake expects")
