@@ -143,3 +143,53 @@ TEST_P(PerBackend, HeadlessRunsRepeatExactly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Headless, PerBackend, ::testing::Values("egl", "osmesa"));
+
+TEST_P(PerBackend, SamePictureAsBmpTgaAndDdsRendersTheSame) {
+    LessonRun bmp = renderLesson("tutorial05_textured_cube", GetParam(), "--format bmp");
+    LessonRun tga = renderLesson("tutorial05_textured_cube", GetParam(), "--format tga");
+    LessonRun dds = renderLesson("tutorial05_textured_cube", GetParam(), "--format dds");
+    ASSERT_EQ(bmp.exitCode, 0) << bmp.output;
+    ASSERT_EQ(tga.exitCode, 0) << tga.output;
+    ASSERT_EQ(dds.exitCode, 0) << dds.output;
+    // BMP and TGA hold the same pixels: the same image exactly.
+    EXPECT_EQ(ogl::compareImages(bmp.image, tga.image, 0).failing, 0u);
+    // DXT1 is lossy, but it must not be flipped or shifted: a flipped texture gives ~15 dB.
+    EXPECT_GT(ogl::compareImages(bmp.image, dds.image, 8).psnr, 40.0);
+}
+
+TEST_P(PerBackend, CubeObjMatchesTheHardCodedCube) {
+    // Lesson 7 draws assetgen's cube.obj, lesson 6 the arrays of common/cube.hpp, with the same
+    // texture and camera: the same picture, up to the interpolation of the other diagonal.
+    const std::string camera = "--camera 3,2,4,-143.13,-21.8";
+    LessonRun hardCoded = renderLesson("tutorial06_keyboard_and_mouse", GetParam(), camera);
+    LessonRun loaded = renderLesson("tutorial07_model_loading", GetParam(), camera);
+    ASSERT_EQ(hardCoded.exitCode, 0) << hardCoded.output;
+    ASSERT_EQ(loaded.exitCode, 0) << loaded.output;
+    ogl::ImageDiff d = ogl::compareImages(hardCoded.image, loaded.image, 2);
+    EXPECT_EQ(d.failing, 0u) << "max diff " << d.maxChannelDiff;
+}
+
+TEST_P(PerBackend, IndexedDrawingDrawsTheSamePicture) {
+    const std::string camera = "--camera 4,1,3,-126.87,-11.3";
+    LessonRun arrays = renderLesson("tutorial08_basic_shading", GetParam(), camera);
+    LessonRun indexed = renderLesson("tutorial09_vbo_indexing", GetParam(), camera);
+    ASSERT_EQ(arrays.exitCode, 0) << arrays.output;
+    ASSERT_EQ(indexed.exitCode, 0) << indexed.output;
+    EXPECT_EQ(ogl::compareImages(arrays.image, indexed.image, 0).failing, 0u);
+    EXPECT_TRUE(indexed.output.find("indexed into") != std::string::npos) << indexed.output;
+}
+
+TEST_P(PerBackend, CameraFlagMovesTheView) {
+    LessonRun start = renderLesson("tutorial06_keyboard_and_mouse", GetParam());
+    LessonRun moved = renderLesson("tutorial06_keyboard_and_mouse", GetParam(), "--camera 0,0,8,180,0");
+    ASSERT_EQ(start.exitCode, 0) << start.output;
+    ASSERT_EQ(moved.exitCode, 0) << moved.output;
+    // Farther away, the cube covers fewer pixels.
+    auto covered = [](const ogl::Image& img) {
+        int n = 0;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) n += !isColor(img.at(x, y), kClear);
+        return n;
+    };
+    EXPECT_LT(covered(moved.image), covered(start.image) * 0.6);
+}

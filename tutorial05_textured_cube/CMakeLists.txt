@@ -1,0 +1,2 @@
+ogl_add_lesson(tutorial05_textured_cube tutorial05.cpp)
+ogl_lesson_assets(tutorial05_textured_cube uvtemplate.bmp uvtemplate.tga uvtemplate.DDS)

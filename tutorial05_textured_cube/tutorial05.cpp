@@ -1,0 +1,119 @@
+// Tutorial 05: a textured cube. The lesson-4 cube with UV coordinates instead of colours,
+// its texture loaded from BMP, TGA or DDS, and the filtering modes the text compares.
+#include <GL/glew.h>
+
+#include <string>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+using namespace glm;
+
+#include "common/app.hpp"
+#include "common/cube.hpp"
+#include "common/shader.hpp"
+#include "common/texture.hpp"
+
+int main(int argc, char** argv) {
+    ogl::App app(argc, argv, "Tutorial 05 - Textured Cube",
+                 {ogl::Knob::choice("format", "bmp", "which uvtemplate file to load (the text starts with the BMP)",
+                                    {"bmp", "tga", "dds"}),
+                  ogl::Knob::choice("filter", "trilinear", "texture filtering, as the lesson compares them",
+                                    {"nearest", "linear", "trilinear", "anisotropic"})});
+    if (!app.ok()) return app.exitCode();
+
+    glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
+    // Enable depth test: accept a fragment if it is closer to the camera than the former one.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+
+    GLuint VertexArrayID;
+    glGenVertexArrays(1, &VertexArrayID);
+    glBindVertexArray(VertexArrayID);
+
+    GLuint programID = LoadShaders("TransformVertexShader.vertexshader", "TextureFragmentShader.fragmentshader");
+    if (!programID) return app.fail("cannot build the shader program");
+    GLuint MatrixID = glGetUniformLocation(programID, "MVP");
+
+    glm::mat4 Projection =
+        glm::perspective(glm::radians(45.0f), float(app.width()) / float(app.height()), 0.1f, 100.0f);
+    glm::mat4 View = glm::lookAt(glm::vec3(4, 3, 3), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+    glm::mat4 Model = glm::mat4(1.0f);
+    glm::mat4 MVP = Projection * View * Model;
+
+    // Load the texture. All three loaders give OpenGL's row order (the picture's bottom row
+    // at v = 0), so the same UVs fit every format; the text instead flips V for DDS.
+    const std::string& format = app.knob("format");
+    GLuint Texture = format == "bmp"   ? loadBMP_custom("uvtemplate.bmp")
+                     : format == "tga" ? loadTGA_glfw("uvtemplate.tga")
+                                       : loadDDS("uvtemplate.DDS");
+    if (!Texture) return app.fail("cannot load the texture");
+
+    // The filtering variants of the lesson. The loaders leave trilinear filtering with mipmaps.
+    glBindTexture(GL_TEXTURE_2D, Texture);
+    const std::string& filter = app.knob("filter");
+    if (filter == "nearest") {  // the text's first loadBMP_custom: blocky
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    } else if (filter == "linear") {  // blends the 4 nearest texels, no mipmaps
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    } else if (filter == "anisotropic") {  // the text gives no code: it needs an extension
+        if (!GLEW_EXT_texture_filter_anisotropic && !GLEW_ARB_texture_filter_anisotropic)
+            return app.fail("--filter anisotropic: this renderer has no GL_EXT_texture_filter_anisotropic");
+        GLfloat maxAnisotropy = 1.0f;
+        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maxAnisotropy);
+        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, maxAnisotropy);
+    }
+    GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
+
+    // The lesson-4 cube and two UV coordinates for each of its vertices (common/cube.hpp: the
+    // whole uvtemplate on every face, upright seen from outside, as assetgen's cube.obj).
+    using ogl::cube::g_vertex_buffer_data;
+    using ogl::cube::g_uv_buffer_data;
+
+    GLuint vertexbuffer;
+    glGenBuffers(1, &vertexbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
+
+    GLuint uvbuffer;
+    glGenBuffers(1, &uvbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(g_uv_buffer_data), g_uv_buffer_data, GL_STATIC_DRAW);
+
+    while (app.frame()) {
+        auto pass = app.pass("scene");  // timed with --stats and --benchmark
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+        glUseProgram(programID);
+        glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
+
+        // Bind our texture in Texture Unit 0, and set our "myTextureSampler" sampler to use it.
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, Texture);
+        glUniform1i(TextureID, 0);
+
+        // 1rst attribute buffer : vertices
+        glEnableVertexAttribArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+
+        // 2nd attribute buffer : UVs (size 2: U+V)
+        glEnableVertexAttribArray(1);
+        glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
+        glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, (void*)0);
+
+        glDrawArrays(GL_TRIANGLES, 0, 12 * 3);  // 12*3 indices starting at 0 -> 12 triangles
+
+        glDisableVertexAttribArray(0);
+        glDisableVertexAttribArray(1);
+    }
+
+    glDeleteBuffers(1, &vertexbuffer);
+    glDeleteBuffers(1, &uvbuffer);
+    glDeleteProgram(programID);
+    glDeleteTextures(1, &Texture);
+    glDeleteVertexArrays(1, &VertexArrayID);
+
+    return app.exitCode();
+}

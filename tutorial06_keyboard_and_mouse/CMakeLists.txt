@@ -1,0 +1,2 @@
+ogl_add_lesson(tutorial06_keyboard_and_mouse tutorial06.cpp)
+ogl_lesson_assets(tutorial06_keyboard_and_mouse uvtemplate.DDS)

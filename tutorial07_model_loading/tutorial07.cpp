@@ -1,0 +1,104 @@
+// Tutorial 07: model loading. Lesson 6's scene with the hard-coded cube replaced by cube.obj,
+// read with loadOBJ (common/objloader).
+#include <GL/glew.h>
+
+#include <cctype>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+using namespace glm;
+
+#include "common/app.hpp"
+#include "common/controls.hpp"
+#include "common/objloader.hpp"
+#include "common/shader.hpp"
+#include "common/texture.hpp"
+
+int main(int argc, char** argv) {
+    ogl::App app(argc, argv, "Tutorial 07 - Model Loading",
+                 {ogl::cameraKnob(),
+                  ogl::Knob::text("model", "cube.obj", "the OBJ file to show"),
+                  ogl::Knob::text("texture", "uvtemplate.DDS", "its texture (.bmp, .tga or .DDS)")});
+    if (!app.ok()) return app.exitCode();
+
+    glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+
+    GLuint VertexArrayID;
+    glGenVertexArrays(1, &VertexArrayID);
+    glBindVertexArray(VertexArrayID);
+
+    GLuint programID = LoadShaders("TransformVertexShader.vertexshader", "TextureFragmentShader.fragmentshader");
+    if (!programID) return app.fail("cannot build the shader program");
+    GLuint MatrixID = glGetUniformLocation(programID, "MVP");
+
+    // The text uses uvmap.DDS here ("sorry, the texture is ugly"); the uvtemplate shows
+    // that cube.obj's UVs are right.
+    std::string texture = app.knob("texture");
+    std::string ext = texture.size() >= 4 ? texture.substr(texture.size() - 4) : "";
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    GLuint Texture = ext == ".bmp" ? loadBMP_custom(texture.c_str())
+                     : ext == ".tga" ? loadTGA_glfw(texture.c_str())
+                                     : loadDDS(texture.c_str());
+    if (!Texture) return app.fail("cannot load the texture");
+    GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
+
+    // Read our .obj file
+    std::vector<glm::vec3> vertices;
+    std::vector<glm::vec2> uvs;
+    std::vector<glm::vec3> normals;  // Won't be used at the moment.
+    bool res = loadOBJ(app.knob("model").c_str(), vertices, uvs, normals);
+    if (!res) return app.fail("cannot load the model");
+
+    // Load it into a VBO
+    GLuint vertexbuffer;
+    glGenBuffers(1, &vertexbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+    glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(glm::vec3), &vertices[0], GL_STATIC_DRAW);
+
+    GLuint uvbuffer;
+    glGenBuffers(1, &uvbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
+    glBufferData(GL_ARRAY_BUFFER, uvs.size() * sizeof(glm::vec2), &uvs[0], GL_STATIC_DRAW);
+
+    while (app.frame()) {
+        auto pass = app.pass("scene");  // timed with --stats and --benchmark
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+        glUseProgram(programID);
+
+        computeMatricesFromInputs();
+        glm::mat4 ProjectionMatrix = getProjectionMatrix();
+        glm::mat4 ViewMatrix = getViewMatrix();
+        glm::mat4 ModelMatrix = glm::mat4(1.0);
+        glm::mat4 MVP = ProjectionMatrix * ViewMatrix * ModelMatrix;
+        glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
+
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, Texture);
+        glUniform1i(TextureID, 0);
+
+        glEnableVertexAttribArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glEnableVertexAttribArray(1);
+        glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
+        glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, (void*)0);
+
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size()));
+
+        glDisableVertexAttribArray(0);
+        glDisableVertexAttribArray(1);
+    }
+
+    glDeleteBuffers(1, &vertexbuffer);
+    glDeleteBuffers(1, &uvbuffer);
+    glDeleteProgram(programID);
+    glDeleteTextures(1, &Texture);
+    glDeleteVertexArrays(1, &VertexArrayID);
+
+    return app.exitCode();
+}

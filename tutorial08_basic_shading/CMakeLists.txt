@@ -1,0 +1,2 @@
+ogl_add_lesson(tutorial08_basic_shading tutorial08.cpp)
+ogl_lesson_assets(tutorial08_basic_shading suzanne.obj uvmap.DDS)

@@ -1,0 +1,2 @@
+ogl_add_lesson(tutorial09_vbo_indexing tutorial09.cpp)
+ogl_lesson_assets(tutorial09_vbo_indexing suzanne.obj uvmap.DDS)
