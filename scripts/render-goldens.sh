@@ -2,10 +2,14 @@
 # Re-renders tests/golden/*.png from tests/render/cases.txt: our own lessons on llvmpipe
 # (EGL) at 512x384. Look at every image before committing it.
 # usage: scripts/render-goldens.sh [NAME...]   (default: every case)
+#        BUILD_DIR=build-x scripts/render-goldens.sh ...   (an already built other build folder)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake --preset default >/dev/null
-cmake --build --preset default -j"$(nproc)" >/dev/null
+build=${BUILD_DIR:-build}
+if [ -z "${BUILD_DIR:-}" ]; then
+  cmake --preset default >/dev/null
+  cmake --build --preset default -j"$(nproc)" >/dev/null
+fi
 export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
 mkdir -p tests/golden
 while read -r name lesson flags; do
@@ -13,5 +17,5 @@ while read -r name lesson flags; do
   if [ $# -gt 0 ] && [[ " $* " != *" $name "* ]]; then continue; fi
   echo "render-goldens: $name"
   # shellcheck disable=SC2086  # flags are words
-  build/"$lesson"/"$lesson" --backend egl --software --size 512x384 --screenshot "tests/golden/$name.png" $flags >/dev/null
+  "$build/$lesson/$lesson" --backend egl --software --size 512x384 --screenshot "tests/golden/$name.png" $flags >/dev/null
 done < tests/render/cases.txt
