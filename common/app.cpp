@@ -257,8 +257,19 @@ bool App::saveScreenshot(const std::string& path) {
     return true;
 }
 
+int App::onEndOfFrame(std::function<void()> work) {
+    endOfFrame_.emplace_back(nextEndOfFrameId_, std::move(work));
+    return nextEndOfFrameId_++;
+}
+
+void App::removeEndOfFrame(int id) {
+    for (size_t i = 0; i < endOfFrame_.size(); ++i)
+        if (endOfFrame_[i].first == id) endOfFrame_.erase(endOfFrame_.begin() + long(i));
+}
+
 void App::endFrame() {
     passes_.end();  // a pass left open by the last statement of the loop
+    for (size_t i = 0; i < endOfFrame_.size(); ++i) endOfFrame_[i].second();
     checkGLErrors();
     bool last = (framesWanted_ > 0 && frameIndex_ + 1 >= framesWanted_) || context_->closeRequested();
     if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F12)) {

@@ -3,6 +3,7 @@
 // tutorial: set up, `while (app.frame()) { draw }`, clean up, `return app.exitCode();`.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -73,6 +74,11 @@ public:
     // The App of this process, for the text's global helpers (computeMatricesFromInputs).
     static App* current();
 
+    // Work that must run at the end of every frame, before the error check and the screenshot
+    // (text2D draws its batched text there). Returns an id for removeEndOfFrame.
+    int onEndOfFrame(std::function<void()> work);
+    void removeEndOfFrame(int id);
+
 private:
     void endFrame();
     bool saveScreenshot(const std::string& path);
@@ -83,6 +89,8 @@ private:
     Options options_;
     std::vector<Knob> knobs_;
     PassTimer passes_;
+    std::vector<std::pair<int, std::function<void()>>> endOfFrame_;
+    int nextEndOfFrameId_ = 1;
     std::vector<double> frameMs_;  // wall time of every frame, with --benchmark
     double frameStart_ = 0;
     int nextStatsFrame_ = 0;

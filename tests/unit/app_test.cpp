@@ -157,3 +157,14 @@ TEST(App, WithoutStatsOrBenchmarkPassesIssueNoQueries) {
     }
     EXPECT_EQ(app.exitCode(), 0);
 }
+
+TEST(App, EndOfFrameWorkRunsEveryFrameUntilRemoved) {
+    Argv a({"app_test", "--backend", "egl", "--software", "--size", "8x8", "--frames", "4"});
+    ogl::App app(a.argc(), a.argv(), "test");
+    ASSERT_TRUE(app.ok());
+    int runs = 0;
+    int id = app.onEndOfFrame([&] { ++runs; });
+    while (app.frame())
+        if (app.frameIndex() == 2) app.removeEndOfFrame(id);
+    EXPECT_EQ(runs, 2);  // the ends of frames 0 and 1
+}
