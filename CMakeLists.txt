@@ -67,6 +67,7 @@ add_subdirectory(tutorial06_keyboard_and_mouse)
 add_subdirectory(tutorial07_model_loading)
 add_subdirectory(tutorial08_basic_shading)
 add_subdirectory(tutorial09_vbo_indexing)
+add_subdirectory(tutorial10_transparency)
 
 if(OGL_BUILD_TESTS)
   add_subdirectory(tests)

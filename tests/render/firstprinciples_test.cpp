@@ -193,3 +193,35 @@ TEST_P(PerBackend, CameraFlagMovesTheView) {
     };
     EXPECT_LT(covered(moved.image), covered(start.image) * 0.6);
 }
+
+namespace {
+// The expected 8-bit colour of `src` blended over `dst` with GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA.
+glm::vec3 over(glm::vec3 src, float alpha, glm::vec3 dst) { return alpha * src + (1 - alpha) * dst; }
+void expectPixel(const ogl::Image& img, glm::vec2 p, glm::vec3 expected, const char* what) {
+    const uint8_t* px = img.at(int(p.x), int(p.y));
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(px[c], expected[c] * 255.0f, 2.0) << what << " channel " << c << " at " << p.x << "," << p.y;
+}
+}  // namespace
+
+TEST_P(PerBackend, BlendedSquaresHaveTheColoursTheBlendEquationGives) {
+    // The text's red and green 50% squares: red at z=+0.5 in front of green at z=-0.5, seen
+    // from the controls' start pose (0,0,5) looking down -Z with a 45° field of view.
+    glm::mat4 vp = glm::perspective(glm::radians(45.0f), float(W) / H, 0.1f, 100.0f) *
+                   glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 4), glm::vec3(0, 1, 0));
+    glm::vec2 redOnly = toPixel(vp, {-0.9f, 0.7f, 0.5f});
+    glm::vec2 greenOnly = toPixel(vp, {0.9f, -0.7f, -0.5f});
+    glm::vec2 both = toPixel(vp, {0.0f, 0.0f, 0.5f});
+    const glm::vec3 bg(0, 0, 0.4f), red(1, 0, 0), green(0, 1, 0);
+    for (const char* sort : {"back-to-front", "none"}) {
+        LessonRun run = renderLesson("tutorial10_transparency", GetParam(),
+                                     std::string("--scene squares --alpha 0.5 --sort ") + sort);
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+        expectPixel(run.image, redOnly, over(red, 0.5f, bg), "red alone");
+        expectPixel(run.image, greenOnly, over(green, 0.5f, bg), "green alone");
+        if (std::string(sort) == "back-to-front")  // green first, then red over it
+            expectPixel(run.image, both, over(red, 0.5f, over(green, 0.5f, bg)), "red over green");
+        else  // red first: the depth test then rejects the green behind it
+            expectPixel(run.image, both, over(red, 0.5f, bg), "red, green rejected");
+    }
+}

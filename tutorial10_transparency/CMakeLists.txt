@@ -1,0 +1,2 @@
+ogl_add_lesson(tutorial10_transparency tutorial10.cpp)
+ogl_lesson_assets(tutorial10_transparency suzanne.obj uvmap.DDS)
