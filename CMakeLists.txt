@@ -68,6 +68,8 @@ add_subdirectory(tutorial07_model_loading)
 add_subdirectory(tutorial08_basic_shading)
 add_subdirectory(tutorial09_vbo_indexing)
 add_subdirectory(tutorial10_transparency)
+add_subdirectory(tutorial12_extensions)
+add_subdirectory(tutorial14_render_to_texture)
 
 if(OGL_BUILD_TESTS)
   add_subdirectory(tests)

@@ -20,5 +20,7 @@ int glErrorCount();
 void resetGLErrorCount();
 
 const char* glErrorName(GLenum error);
+// "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT" etc., for the completeness checks of lessons 14 and 16.
+const char* glFramebufferStatusName(GLenum status);
 
 }  // namespace ogl

@@ -225,3 +225,28 @@ TEST_P(PerBackend, BlendedSquaresHaveTheColoursTheBlendEquationGives) {
             expectPixel(run.image, both, over(red, 0.5f, bg), "red, green rejected");
     }
 }
+
+TEST_P(PerBackend, RenderTargetsHoldTheScene) {
+    // The render-to-texture passes draw lesson 9's scene with the same camera, so: the depth
+    // texture is "far" (white) exactly where lesson 9 shows the background, and the mrt
+    // variant's left half (the colour target, no wobble) is lesson 9's left half.
+    LessonRun direct = renderLesson("tutorial09_vbo_indexing", GetParam());
+    LessonRun depth = renderLesson("tutorial14_render_to_texture", GetParam(), "--variant depth");
+    LessonRun mrt = renderLesson("tutorial14_render_to_texture", GetParam(), "--variant mrt");
+    ASSERT_EQ(direct.exitCode, 0) << direct.output;
+    ASSERT_EQ(depth.exitCode, 0) << depth.output;
+    ASSERT_EQ(mrt.exitCode, 0) << mrt.output;
+    const uint8_t white[3] = {255, 255, 255};
+    int coverageMismatch = 0, colourMismatch = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            bool background = isColor(direct.image.at(x, y), kClear);
+            coverageMismatch += background != isColor(depth.image.at(x, y), white);
+            if (x < W / 2 - 1) {
+                const uint8_t *a = direct.image.at(x, y), *b = mrt.image.at(x, y);
+                for (int c = 0; c < 3; ++c) colourMismatch += std::abs(int(a[c]) - int(b[c])) > 1;
+            }
+        }
+    EXPECT_EQ(coverageMismatch, 0);
+    EXPECT_EQ(colourMismatch, 0);
+}

@@ -106,3 +106,19 @@ TEST(Lesson, MsaaBeyondTheRendererIsRefused) {
     EXPECT_EQ(run.exitCode, 1);
     EXPECT_TRUE(contains(run.output, "--msaa 32: this renderer offers at most")) << run.output;
 }
+
+TEST(Lesson, DeliberateErrorsAreEachCaughtOnBothPaths) {
+    for (const char* path : {"", " --fallback"}) {
+        LessonRun run = runCommand(lessonPath("tutorial12_extensions") + " --backend egl --size 64x64 --demo-errors" + path);
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        EXPECT_TRUE(contains(run.output, "caught 3 of 3 deliberate errors")) << run.output;
+        EXPECT_TRUE(contains(run.output, "StandardShading_WithSyntaxErrors.fragmentshader:27: error:")) << run.output;
+        EXPECT_TRUE(contains(run.output, "the shader with syntax errors was rejected")) << run.output;
+        EXPECT_FALSE(contains(run.output, "GL error in")) << run.output;
+    }
+    LessonRun normal = runCommand(lessonPath("tutorial12_extensions") + " --backend egl --size 64x64");
+    EXPECT_EQ(normal.exitCode, 0) << normal.output;
+    EXPECT_FALSE(contains(normal.output, "OpenGL debug output: source API, type error")) << normal.output;
+    EXPECT_TRUE(contains(normal.output, "GL_KHR_debug: ")) << normal.output;
+    EXPECT_TRUE(contains(normal.output, "path: errors reported by the")) << normal.output;
+}

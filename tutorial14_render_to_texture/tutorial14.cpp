@@ -1,0 +1,259 @@
+// Tutorial 14: render to texture. Suzanne is drawn into a texture of our own framebuffer, then
+// a full-screen quad shows that texture with a wobble. --variant shows the lesson's "going
+// further" items: a depth texture, a multisampled framebuffer, two render targets.
+#include <GL/glew.h>
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+using namespace glm;
+
+#include "common/app.hpp"
+#include "common/controls.hpp"
+#include "common/gldebug.hpp"
+#include "common/objloader.hpp"
+#include "common/shader.hpp"
+#include "common/texture.hpp"
+#include "common/vboindexer.hpp"
+
+// An empty texture of the framebuffer's size. "Poor filtering. Needed !": a render target has
+// no mipmaps, so the minification filter must not ask for them.
+static GLuint emptyTexture(GLint internalFormat, GLenum format, GLenum type, int width, int height) {
+    GLuint texture;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, internalFormat, width, height, 0, format, type, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+int main(int argc, char** argv) {
+    ogl::App app(argc, argv, "Tutorial 14 - Render To Texture",
+                 {ogl::cameraKnob(),
+                  ogl::Knob::choice("variant", "color",
+                                    "colour texture + wobble, depth texture, multisampled framebuffer, two targets",
+                                    {"color", "depth", "msaa", "mrt"}),
+                  ogl::Knob::number("samples", 4, "samples of --variant msaa", 2, 16)});
+    if (!app.ok()) return app.exitCode();
+    const std::string variant = app.knob("variant");
+    const int width = app.width(), height = app.height();
+
+    glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+
+    GLuint VertexArrayID;
+    glGenVertexArrays(1, &VertexArrayID);
+    glBindVertexArray(VertexArrayID);
+
+    GLuint programID = LoadShaders("StandardShadingRTT.vertexshader", "StandardShadingRTT.fragmentshader");
+    const char* quadShader = variant == "depth" ? "DepthTexture.fragmentshader"
+                             : variant == "mrt" ? "SplitTexture.fragmentshader"
+                                                : "WobblyTexture.fragmentshader";
+    GLuint quad_programID = LoadShaders("Passthrough.vertexshader", quadShader);
+    if (!programID || !quad_programID) return app.fail("cannot build the shader programs");
+    GLuint MatrixID = glGetUniformLocation(programID, "MVP");
+    GLuint ViewMatrixID = glGetUniformLocation(programID, "V");
+    GLuint ModelMatrixID = glGetUniformLocation(programID, "M");
+    GLuint LightID = glGetUniformLocation(programID, "LightPosition_worldspace");
+    GLuint LightColorID = glGetUniformLocation(programID, "LightColor");
+    GLuint LightPowerID = glGetUniformLocation(programID, "LightPower");
+    GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
+
+    GLuint Texture = loadDDS("uvmap.DDS");
+    if (!Texture) return app.fail("cannot load the texture");
+    std::vector<glm::vec3> vertices, normals;
+    std::vector<glm::vec2> uvs;
+    if (!loadOBJ("suzanne.obj", vertices, uvs, normals)) return app.fail("cannot load the model");
+    std::vector<unsigned int> indices;
+    std::vector<glm::vec3> indexed_vertices, indexed_normals;
+    std::vector<glm::vec2> indexed_uvs;
+    indexVBO(vertices, uvs, normals, indices, indexed_vertices, indexed_uvs, indexed_normals);
+    std::vector<uint8_t> indexBytes;
+    GLenum indexType = ogl::packIndices(indices, indexBytes);
+
+    GLuint vertexbuffer, uvbuffer, normalbuffer, elementbuffer;
+    glGenBuffers(1, &vertexbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+    glBufferData(GL_ARRAY_BUFFER, indexed_vertices.size() * sizeof(glm::vec3), &indexed_vertices[0], GL_STATIC_DRAW);
+    glGenBuffers(1, &uvbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
+    glBufferData(GL_ARRAY_BUFFER, indexed_uvs.size() * sizeof(glm::vec2), &indexed_uvs[0], GL_STATIC_DRAW);
+    glGenBuffers(1, &normalbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, normalbuffer);
+    glBufferData(GL_ARRAY_BUFFER, indexed_normals.size() * sizeof(glm::vec3), &indexed_normals[0], GL_STATIC_DRAW);
+    glGenBuffers(1, &elementbuffer);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, indexBytes.size(), indexBytes.data(), GL_STATIC_DRAW);
+
+    // ---------------------------------------------
+    // Render to Texture - specific code begins here
+    // ---------------------------------------------
+
+    // The framebuffer, which regroups 0, 1, or more textures, and 0 or 1 depth buffer.
+    GLuint FramebufferName = 0;
+    glGenFramebuffers(1, &FramebufferName);
+    glBindFramebuffer(GL_FRAMEBUFFER, FramebufferName);
+
+    // The texture we're going to render to (and, for mrt, a second one for the normals).
+    GLuint renderedTexture = emptyTexture(GL_RGB, GL_RGB, GL_UNSIGNED_BYTE, width, height);
+    GLuint normalTexture = 0, depthTexture = 0, depthrenderbuffer = 0;
+    if (variant == "depth") {  // depth into a texture we can sample, instead of a renderbuffer
+        depthTexture = emptyTexture(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, width, height);
+        glFramebufferTexture(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, depthTexture, 0);
+    } else {  // the depth buffer: Suzanne needs the depth test
+        glGenRenderbuffers(1, &depthrenderbuffer);
+        glBindRenderbuffer(GL_RENDERBUFFER, depthrenderbuffer);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depthrenderbuffer);
+    }
+    // Set "renderedTexture" as our colour attachment #0 (the last 0 is the mip level).
+    glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, renderedTexture, 0);
+    // Set the list of draw buffers. Only colour attachments may be listed: the text's
+    // example with GL_DEPTH_ATTACHMENT in it is GL_INVALID_ENUM.
+    std::vector<GLenum> DrawBuffers = {GL_COLOR_ATTACHMENT0};
+    if (variant == "mrt") {
+        normalTexture = emptyTexture(GL_RGB, GL_RGB, GL_UNSIGNED_BYTE, width, height);
+        glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, normalTexture, 0);
+        DrawBuffers.push_back(GL_COLOR_ATTACHMENT1);
+    }
+    glDrawBuffers(GLsizei(DrawBuffers.size()), DrawBuffers.data());
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        return app.fail(std::string("the render-to-texture framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status));
+
+    // --variant msaa: Suzanne goes into a multisampled framebuffer, which no shader can
+    // sample directly; glBlitFramebuffer resolves it into renderedTexture.
+    GLuint msaaFramebuffer = 0, msaaRenderbuffers[2] = {0, 0};
+    if (variant == "msaa") {
+        GLint maxSamples = 0, samples = GLint(app.knobNumber("samples"));
+        glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+        if (samples > maxSamples)
+            return app.fail("--samples " + std::to_string(samples) + ": at most " + std::to_string(maxSamples) + " here");
+        glGenFramebuffers(1, &msaaFramebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, msaaFramebuffer);
+        glGenRenderbuffers(2, msaaRenderbuffers);
+        glBindRenderbuffer(GL_RENDERBUFFER, msaaRenderbuffers[0]);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGB8, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaaRenderbuffers[0]);
+        glBindRenderbuffer(GL_RENDERBUFFER, msaaRenderbuffers[1]);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaaRenderbuffers[1]);
+        status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE)
+            return app.fail(std::string("the multisampled framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status));
+    }
+
+    // The fullscreen quad: 2 triangles covering clip space.
+    static const GLfloat g_quad_vertex_buffer_data[] = {
+        -1.0f, -1.0f, 0.0f,  1.0f, -1.0f, 0.0f,  -1.0f, 1.0f, 0.0f,
+        -1.0f,  1.0f, 0.0f,  1.0f, -1.0f, 0.0f,   1.0f, 1.0f, 0.0f,
+    };
+    GLuint quad_vertexbuffer;
+    glGenBuffers(1, &quad_vertexbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(g_quad_vertex_buffer_data), g_quad_vertex_buffer_data, GL_STATIC_DRAW);
+    GLuint texID = glGetUniformLocation(quad_programID, variant == "depth" ? "depthTexture" : "renderedTexture");
+    GLuint normalTexID = glGetUniformLocation(quad_programID, "normalTexture");
+    GLuint timeID = glGetUniformLocation(quad_programID, "time");
+
+    while (app.frame()) {
+        {
+            auto pass = app.pass("scene");
+            // Render to our framebuffer (the multisampled one for --variant msaa).
+            glBindFramebuffer(GL_FRAMEBUFFER, msaaFramebuffer ? msaaFramebuffer : FramebufferName);
+            glViewport(0, 0, width, height);  // Render on the whole framebuffer
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            glUseProgram(programID);
+
+            computeMatricesFromInputs();
+            glm::mat4 ProjectionMatrix = getProjectionMatrix();
+            glm::mat4 ViewMatrix = getViewMatrix();
+            glm::mat4 ModelMatrix = glm::mat4(1.0);
+            glm::mat4 MVP = ProjectionMatrix * ViewMatrix * ModelMatrix;
+            glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
+            glUniformMatrix4fv(ModelMatrixID, 1, GL_FALSE, &ModelMatrix[0][0]);
+            glUniformMatrix4fv(ViewMatrixID, 1, GL_FALSE, &ViewMatrix[0][0]);
+            glUniform3f(LightID, 4, 4, 4);
+            glUniform3f(LightColorID, 1, 1, 1);
+            glUniform1f(LightPowerID, 50.0f);
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, Texture);
+            glUniform1i(TextureID, 0);
+
+            glEnableVertexAttribArray(0);
+            glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+            glEnableVertexAttribArray(1);
+            glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
+            glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, (void*)0);
+            glEnableVertexAttribArray(2);
+            glBindBuffer(GL_ARRAY_BUFFER, normalbuffer);
+            glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
+            glDrawElements(GL_TRIANGLES, GLsizei(indices.size()), indexType, (void*)0);
+            glDisableVertexAttribArray(1);
+            glDisableVertexAttribArray(2);
+
+            if (msaaFramebuffer) {  // resolve the samples into renderedTexture
+                glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer);
+                glBindFramebuffer(GL_DRAW_FRAMEBUFFER, FramebufferName);
+                glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            }
+        }
+        {
+            auto pass = app.pass("post");
+            // Render to the screen: where the text binds framebuffer 0.
+            glBindFramebuffer(GL_FRAMEBUFFER, app.screenFramebuffer());
+            glViewport(0, 0, app.width(), app.height());
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            glUseProgram(quad_programID);
+
+            // Bind our texture in Texture Unit 0 (and the normals in unit 1 for mrt).
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, variant == "depth" ? depthTexture : renderedTexture);
+            glUniform1i(texID, 0);
+            if (variant == "mrt") {
+                glActiveTexture(GL_TEXTURE1);
+                glBindTexture(GL_TEXTURE_2D, normalTexture);
+                glUniform1i(normalTexID, 1);
+            }
+            if (variant == "depth") {
+                glUniform1f(glGetUniformLocation(quad_programID, "zNear"), 0.1f);
+                glUniform1f(glGetUniformLocation(quad_programID, "zFar"), 100.0f);
+                glUniform1f(glGetUniformLocation(quad_programID, "showNear"), 3.5f);
+                glUniform1f(glGetUniformLocation(quad_programID, "showFar"), 6.5f);
+            }
+            glUniform1f(timeID, float(app.time() * 10.0));
+
+            glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
+            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+            glDrawArrays(GL_TRIANGLES, 0, 6);  // 2*3 indices starting at 0 -> 2 triangles
+            glDisableVertexAttribArray(0);
+        }
+    }
+
+    glDeleteFramebuffers(1, &FramebufferName);
+    if (msaaFramebuffer) glDeleteFramebuffers(1, &msaaFramebuffer);
+    glDeleteRenderbuffers(2, msaaRenderbuffers);
+    glDeleteRenderbuffers(1, &depthrenderbuffer);
+    glDeleteTextures(1, &renderedTexture);
+    glDeleteTextures(1, &normalTexture);
+    glDeleteTextures(1, &depthTexture);
+    glDeleteBuffers(1, &quad_vertexbuffer);
+    glDeleteBuffers(1, &vertexbuffer);
+    glDeleteBuffers(1, &uvbuffer);
+    glDeleteBuffers(1, &normalbuffer);
+    glDeleteBuffers(1, &elementbuffer);
+    glDeleteProgram(programID);
+    glDeleteProgram(quad_programID);
+    glDeleteTextures(1, &Texture);
+    glDeleteVertexArrays(1, &VertexArrayID);
+
+    return app.exitCode();
+}
