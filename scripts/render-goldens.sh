@@ -16,6 +16,6 @@ while read -r name lesson flags; do
   case "$name" in ''|'#'*) continue ;; esac
   if [ $# -gt 0 ] && [[ " $* " != *" $name "* ]]; then continue; fi
   echo "render-goldens: $name"
-  # shellcheck disable=SC2086  # flags are words
-  "$build/$lesson/$lesson" --backend egl --software --size 512x384 --screenshot "tests/golden/$name.png" $flags >/dev/null
+  eval "args=($flags)"  # words, with quotes as CMake's separate_arguments reads them ("Hello, world!")
+  "$build/$lesson/$lesson" --backend egl --software --size 512x384 --screenshot "tests/golden/$name.png" "${args[@]}" >/dev/null
 done < tests/render/cases.txt

@@ -13,7 +13,9 @@ set_target_properties(assetgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 # The files assetgen writes (`assetgen --list`; the test below keeps the two lists equal).
 set(OGL_ASSET_FILES
   uvtemplate.bmp uvtemplate.tga uvtemplate.DDS uvmap.DDS
-  cube.obj cube.mtl suzanne.obj)
+  cube.obj cube.mtl suzanne.obj
+  cylinder.obj cylinder.mtl diffuse.DDS normal.bmp specular.DDS
+  Holstein.DDS)
 set(OGL_ASSET_DIR ${CMAKE_BINARY_DIR}/assets)
 set_property(GLOBAL PROPERTY OGL_ASSET_FILES ${OGL_ASSET_FILES})
 set_property(GLOBAL PROPERTY OGL_ASSET_DIR ${OGL_ASSET_DIR})

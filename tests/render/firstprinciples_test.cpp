@@ -3,11 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/dds_format.hpp"
 #include "lesson_runner.hpp"
 
 namespace {
@@ -249,4 +253,132 @@ TEST_P(PerBackend, RenderTargetsHoldTheScene) {
         }
     EXPECT_EQ(coverageMismatch, 0);
     EXPECT_EQ(colourMismatch, 0);
+}
+
+// Lesson 13 from first principles, with normal maps of one constant tangent-space normal put in
+// through --assets. A flat map must shade like lesson 8's per-fragment Phong on the same mesh; a
+// map leaning towards +u (+v) must move the lit spot towards -u (-v). Breaking the decode, T or B
+// breaks one of them.
+namespace {
+
+void putLE(std::vector<uint8_t>& out, uint32_t v, int bytes) {
+    for (int i = 0; i < bytes; ++i) out.push_back(uint8_t(v >> (8 * i)));
+}
+
+// A 4x4 24-bit BMP of one colour (rows of 12 bytes need no padding).
+std::vector<uint8_t> solidBMP(glm::vec3 rgb) {
+    std::vector<uint8_t> f = {'B', 'M'};
+    putLE(f, 54 + 48, 4), putLE(f, 0, 4), putLE(f, 54, 4);
+    putLE(f, 40, 4), putLE(f, 4, 4), putLE(f, 4, 4), putLE(f, 1, 2), putLE(f, 24, 2);
+    for (int i = 0; i < 6; ++i) putLE(f, 0, 4);
+    for (int i = 0; i < 16; ++i)
+        for (int c : {2, 1, 0}) f.push_back(uint8_t(std::lround(rgb[c] * 255)));
+    return f;
+}
+
+// A 4x4 white DXT1 DDS of one level: the specular map that makes lesson 13's 0.3 * map lesson 8's 0.3.
+std::vector<uint8_t> whiteDDS() {
+    namespace dds = ogl::dds;
+    dds::Header h{};
+    h.size = sizeof h;
+    h.flags = dds::kFlagCaps | dds::kFlagHeight | dds::kFlagWidth | dds::kFlagPixelFormat;
+    h.width = h.height = 4;
+    h.mipMapCount = 1;
+    h.pixelFormat.size = sizeof h.pixelFormat;
+    h.pixelFormat.flags = dds::kPfFourCC;
+    h.pixelFormat.fourCC = dds::kDXT1;
+    h.caps = dds::kCapsTexture;
+    std::vector<uint8_t> f;
+    putLE(f, dds::kMagic, 4);
+    uint32_t words[sizeof h / 4];
+    std::memcpy(words, &h, sizeof h);
+    for (uint32_t w : words) putLE(f, w, 4);
+    putLE(f, 0xFFFF, 2), putLE(f, 0xFFFF, 2), putLE(f, 0, 4);  // both end points white, every texel index 0
+    return f;
+}
+
+// A folder with cylinder.obj and diffuse.DDS from the build, a normal map of the one normal n
+// (rgb = n * 0.5 + 0.5) and a white specular map; also the same mesh and texture under lesson 8's
+// names. Removed when it goes out of scope.
+struct AssetFolder {
+    std::string path;
+    ~AssetFolder() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+    std::string flag() const { return "--assets " + path; }
+};
+
+AssetFolder normalMapFolder(const std::string& name, glm::vec3 n) {
+    namespace fs = std::filesystem;
+    fs::path dir = tempPath(name), assets = fs::path(OGL_BUILD_DIR) / "assets";
+    fs::create_directories(dir);
+    const auto overwrite = fs::copy_options::overwrite_existing;
+    fs::copy_file(assets / "cylinder.obj", dir / "cylinder.obj", overwrite);
+    fs::copy_file(assets / "cylinder.obj", dir / "suzanne.obj", overwrite);
+    fs::copy_file(assets / "diffuse.DDS", dir / "diffuse.DDS", overwrite);
+    fs::copy_file(assets / "diffuse.DDS", dir / "uvmap.DDS", overwrite);
+    auto write = [&](const char* file, const std::vector<uint8_t>& bytes) {
+        std::ofstream((dir / file).string(), std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                                    std::streamsize(bytes.size()));
+    };
+    write("normal.bmp", solidBMP(glm::normalize(n) * 0.5f + 0.5f));
+    write("specular.DDS", whiteDDS());
+    return AssetFolder{dir.string()};
+}
+
+// The luma-weighted centre of the pixels that are not the clear colour.
+glm::vec2 litCentroid(const ogl::Image& img) {
+    double sx = 0, sy = 0, sw = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const uint8_t* p = img.at(x, y);
+            if (isColor(p, kClear)) continue;
+            double w = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+            sx += w * (x + 0.5), sy += w * (y + 0.5), sw += w;
+        }
+    return sw > 0 ? glm::vec2(sx / sw, sy / sw) : glm::vec2(-1);
+}
+
+// The text's light at (0,0,4), dimmed so that nothing saturates.
+const std::string kNormalMapLight = " --light-pos 0,0,4 --light-power 8";
+
+}  // namespace
+
+TEST_P(PerBackend, FlatNormalMapShadesLikeLesson8OnTheSameMesh) {
+    AssetFolder flat = normalMapFolder("flat", {0, 0, 1});
+    LessonRun phong = renderLesson("tutorial08_basic_shading", GetParam(), flat.flag() + kNormalMapLight);
+    LessonRun mapped = renderLesson("tutorial13_normal_mapping", GetParam(), flat.flag() + kNormalMapLight);
+    ASSERT_EQ(phong.exitCode, 0) << phong.output;
+    ASSERT_EQ(mapped.exitCode, 0) << mapped.output;
+    // Lesson 13 interpolates the light direction in tangent space, lesson 8 the normal: close, not equal.
+    ogl::ImageDiff d = ogl::compareImages(phong.image, mapped.image, 8);
+    EXPECT_GT(d.psnr, 45.0);  // measured 57.6 dB, every channel within 2/255
+    EXPECT_EQ(d.failing, 0u) << "max diff " << d.maxChannelDiff;
+    // And the comparison can fail: reading the flat map without *2-1 (the text's shader) gives
+    // normalize(0.5,0.5,1), the normal that this map encodes.
+    AssetFolder undecoded = normalMapFolder("undecoded", {0.5f, 0.5f, 1});
+    LessonRun bug = renderLesson("tutorial13_normal_mapping", GetParam(), undecoded.flag() + kNormalMapLight);
+    ASSERT_EQ(bug.exitCode, 0) << bug.output;
+    EXPECT_LT(ogl::compareImages(phong.image, bug.image, 8).psnr, 30.0);  // measured 22 dB
+}
+
+TEST_P(PerBackend, LeaningNormalMapMovesTheLitSpotAgainstTangentAndBitangent) {
+    // On the side u grows to the right seen from outside and v upwards. A normal leaning towards +u
+    // faces the light where the surface itself faces to the left of it, so the spot moves left (-x
+    // in the picture); one leaning towards +v moves it down (+y in the picture, rows run down).
+    AssetFolder flatMap = normalMapFolder("flat", {0, 0, 1}), uMap = normalMapFolder("u", {0.5f, 0, 1}),
+                vMap = normalMapFolder("v", {0, 0.5f, 1});
+    LessonRun flat = renderLesson("tutorial13_normal_mapping", GetParam(), flatMap.flag() + kNormalMapLight);
+    LessonRun towardU = renderLesson("tutorial13_normal_mapping", GetParam(), uMap.flag() + kNormalMapLight);
+    LessonRun towardV = renderLesson("tutorial13_normal_mapping", GetParam(), vMap.flag() + kNormalMapLight);
+    ASSERT_EQ(flat.exitCode, 0) << flat.output;
+    ASSERT_EQ(towardU.exitCode, 0) << towardU.output;
+    ASSERT_EQ(towardV.exitCode, 0) << towardV.output;
+    glm::vec2 c0 = litCentroid(flat.image), du = litCentroid(towardU.image) - c0, dv = litCentroid(towardV.image) - c0;
+    EXPECT_NEAR(c0.x, W / 2.0f, 4.0f) << "a flat map lights the front, straight ahead";
+    EXPECT_LT(du.x, -10.0f);  // measured -17 px
+    EXPECT_LT(std::fabs(du.y), std::fabs(du.x) / 3) << "u is around the cylinder, not along it";
+    EXPECT_GT(dv.y, 10.0f);  // measured +19 px
+    EXPECT_LT(std::fabs(dv.x), std::fabs(dv.y) / 3) << "v is along the cylinder, not around it";
 }

@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "bricks.hpp"
+#include "cylinder.hpp"
+#include "fontatlas.hpp"
 #include "meshes.hpp"
 #include "raster.hpp"
 #include "textures.hpp"
@@ -53,6 +56,15 @@ const Canvas* uvtemplate(Context& ctx, std::string& error) { return ctx.getUVTem
 const Canvas* uvmap(Context&, std::string&) {
     static const Canvas map = makeUVMap(1024);
     return &map;
+}
+const Canvas* holstein(Context& ctx, std::string& error) {
+    static std::optional<Canvas> atlas;
+    if (!atlas) {
+        const Font* f = ctx.getFont(error);
+        if (!f) return nullptr;
+        atlas = makeFontAtlas(*f, 512);
+    }
+    return &*atlas;
 }
 
 // An uncompressed picture file (BMP, TGA).
@@ -110,6 +122,12 @@ const std::vector<Asset>& assets() {
         {"cube.obj", obj(makeCube)},
         {"cube.mtl", text(cubeMaterialFile, "MTL, material Material_ray.png")},
         {"suzanne.obj", obj(makeSuzanne)},
+        {"cylinder.obj", obj(makeCylinder)},
+        {"cylinder.mtl", text(cylinderMaterialFile, "MTL, material Bricks")},
+        {"diffuse.DDS", dds([](Context&, std::string&) { return &brickTextures().diffuse; }, DxtFormat::DXT1)},
+        {"normal.bmp", image([](Context&, std::string&) { return &brickTextures().normal; }, encodeBMP, "BMP 24-bit")},
+        {"specular.DDS", dds([](Context&, std::string&) { return &brickTextures().specular; }, DxtFormat::DXT1)},
+        {"Holstein.DDS", dds(holstein, DxtFormat::DXT5)},
     };
     return list;
 }

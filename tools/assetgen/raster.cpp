@@ -205,4 +205,13 @@ void Font::drawCentered(Canvas& canvas, const std::string& text, float cx, float
     draw(canvas, text, cx - textWidth(text, pixelHeight) * 0.5f, cy + capHeight * 0.5f, pixelHeight, c);
 }
 
+bool Font::hasGlyph(int codepoint) const { return stbtt_FindGlyphIndex(&impl_->info, codepoint) != 0; }
+
+void Font::verticalMetrics(float pixelHeight, float& ascent, float& descent) const {
+    float scale = stbtt_ScaleForPixelHeight(&impl_->info, pixelHeight);
+    int a = 0, d = 0, gap = 0;
+    stbtt_GetFontVMetrics(&impl_->info, &a, &d, &gap);
+    ascent = scale * float(a), descent = -scale * float(d);
+}
+
 }  // namespace assetgen

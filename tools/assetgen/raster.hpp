@@ -60,6 +60,10 @@ public:
     // Draws `text` centred on (cx, cy): horizontally on its advance, vertically on its cap height.
     void drawCentered(Canvas& canvas, const std::string& text, float cx, float cy, float pixelHeight,
                       Color c) const;
+    // Whether the font has a glyph of its own for the Unicode code point (not the missing-glyph box).
+    bool hasGlyph(int codepoint) const;
+    // Distance from the baseline up to the font's ascent and down to its descent (both >= 0), in pixels.
+    void verticalMetrics(float pixelHeight, float& ascent, float& descent) const;
 
 private:
     Font() = default;
