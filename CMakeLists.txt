@@ -72,6 +72,7 @@ add_subdirectory(tutorial11_2d_text)
 add_subdirectory(tutorial12_extensions)
 add_subdirectory(tutorial13_normal_mapping)
 add_subdirectory(tutorial14_render_to_texture)
+add_subdirectory(tutorial17_rotations)
 
 if(OGL_BUILD_TESTS)
   add_subdirectory(tests)

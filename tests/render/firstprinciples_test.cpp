@@ -382,3 +382,26 @@ TEST_P(PerBackend, LeaningNormalMapMovesTheLitSpotAgainstTangentAndBitangent) {
     EXPECT_GT(dv.y, 10.0f);  // measured +19 px
     EXPECT_LT(std::fabs(dv.x), std::fabs(dv.y) / 3) << "v is along the cylinder, not around it";
 }
+
+TEST_P(PerBackend, QuaternionSuzanneTurnsAtTurnSpeedAndEndsFacingTheOther) {
+    // #2 starts facing +Z and turns toward #1 (at -X): the shortest path is a pure yaw, so
+    // after 60 frames at 1 rad/s it must look exactly like a yaw of -1 rad given directly,
+    // and once arrived like LookAt's answer, +Z turned to -X: yaw -90°. (The text's
+    // RotateTowards turns about twice as fast.) #1 spins the same in every run.
+    LessonRun turning = renderLesson("tutorial17_rotations", GetParam(), "--frames 60");
+    LessonRun yawOneRad =
+        renderLesson("tutorial17_rotations", GetParam(), "--frames 60 --look-at off --quat-euler 0,-57.29578,0");
+    LessonRun facing = renderLesson("tutorial17_rotations", GetParam(), "--frames 300");
+    LessonRun given = renderLesson("tutorial17_rotations", GetParam(), "--frames 300 --look-at off --quat-euler 0,-90,0");
+    LessonRun unturned = renderLesson("tutorial17_rotations", GetParam(), "--frames 300 --look-at off");
+    for (const LessonRun* run : {&turning, &yawOneRad, &facing, &given, &unturned})
+        ASSERT_EQ(run->exitCode, 0) << run->output;
+    const size_t goldenLimit = size_t(W) * H / 1000;  // the render tests' tolerance: 0.1 % over 8/255
+    ogl::ImageDiff midway = ogl::compareImages(turning.image, yawOneRad.image, 8);
+    EXPECT_LE(midway.failing, goldenLimit) << "max diff " << midway.maxChannelDiff;
+    ogl::ImageDiff arrived = ogl::compareImages(facing.image, given.image, 8);
+    EXPECT_LE(arrived.failing, goldenLimit) << "max diff " << arrived.maxChannelDiff;
+    // And the comparisons can fail: the orientations differ visibly.
+    EXPECT_GT(ogl::compareImages(facing.image, unturned.image, 8).failing, 20 * goldenLimit);
+    EXPECT_GT(ogl::compareImages(turning.image, facing.image, 8).failing, 20 * goldenLimit);
+}
