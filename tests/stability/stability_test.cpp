@@ -1,0 +1,229 @@
+// The numerically hard cases of DESIGN §8, table-driven. Every case asserts finite results
+// within a stated tolerance; where the text's formula fails a case, a test says so by name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "common/controls.hpp"
+#include "common/quaternion_utils.hpp"
+#include "common/tangentspace.hpp"
+#include "common/vboindexer.hpp"
+
+namespace {
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::quat q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+
+glm::vec3 randomUnit(std::mt19937& rng) {
+    std::normal_distribution<float> n(0.0f, 1.0f);
+    glm::vec3 v;
+    do {
+        v = glm::vec3(n(rng), n(rng), n(rng));
+    } while (glm::length(v) < 1e-3f);
+    return glm::normalize(v);
+}
+
+// One family of start/dest pairs for RotationBetweenVectors.
+struct PairFamily {
+    const char* name;
+    glm::vec3 (*dest)(glm::vec3 start, std::mt19937& rng);
+};
+
+const PairFamily kFamilies[] = {
+    {"random", [](glm::vec3, std::mt19937& rng) { return randomUnit(rng); }},
+    {"equal", [](glm::vec3 s, std::mt19937&) { return s; }},
+    {"nearly equal (1e-4 off)", [](glm::vec3 s, std::mt19937& rng) { return glm::normalize(s + 1e-4f * randomUnit(rng)); }},
+    {"opposite", [](glm::vec3 s, std::mt19937&) { return -s; }},
+    {"nearly opposite (1e-3 off)",
+     [](glm::vec3 s, std::mt19937& rng) { return glm::normalize(-s + 1e-3f * randomUnit(rng)); }},
+    {"nearly opposite (1e-6 off)",
+     [](glm::vec3 s, std::mt19937& rng) { return glm::normalize(-s + 1e-6f * randomUnit(rng)); }},
+};
+
+}  // namespace
+
+// 10^6 unit pairs over the families above: the result is a unit quaternion turning start onto
+// dest within 1e-4.
+TEST(Stability, RotationBetweenVectorsOnAMillionPairs) {
+    std::mt19937 rng(17);
+    const int perFamily = 1000000 / int(std::size(kFamilies)) + 1;
+    for (const PairFamily& family : kFamilies) {
+        float worst = 0;
+        for (int i = 0; i < perFamily; ++i) {
+            glm::vec3 start = randomUnit(rng), dest = family.dest(start, rng);
+            glm::quat q = RotationBetweenVectors(start, dest);
+            ASSERT_TRUE(finite(q)) << family.name;
+            ASSERT_NEAR(glm::length(q), 1.0f, 1e-5f) << family.name;
+            worst = std::max(worst, glm::length(q * start - dest));
+        }
+        EXPECT_LT(worst, 1e-4f) << family.name;
+    }
+}
+
+// The text's construction snaps every dest within cosθ < -1 + 0.001 onto -start: up to ~0.04 off.
+TEST(Stability, TextRotationBetweenVectorsMissesNearlyOppositeVectors) {
+    std::mt19937 rng(5);
+    float worst = 0;
+    for (int i = 0; i < 10000; ++i) {
+        glm::vec3 start = randomUnit(rng), dest = glm::normalize(-start + 0.03f * randomUnit(rng));
+        worst = std::max(worst, glm::length(ogl::baseline::RotationBetweenVectors(start, dest) * start - dest));
+    }
+    EXPECT_GT(worst, 1e-2f);
+}
+
+TEST(Stability, RotationBetweenVectorsOfZeroOrNaNIsTheIdentity) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const glm::vec3 cases[][2] = {{{0, 0, 0}, {1, 0, 0}}, {{1, 0, 0}, {0, 0, 0}}, {{nan, 0, 0}, {0, 1, 0}}};
+    for (const auto& c : cases) {
+        glm::quat q = RotationBetweenVectors(c[0], c[1]);
+        EXPECT_TRUE(finite(q));
+        EXPECT_TRUE(ogl::sameRotation(q, glm::quat(1, 0, 0, 0)));
+    }
+}
+
+// LookAt for random directions, ±up and zero: unit, finite, +Z onto the direction.
+TEST(Stability, LookAtForRandomParallelAndZeroDirections) {
+    std::mt19937 rng(3);
+    std::vector<glm::vec3> directions = {{0, 1, 0}, {0, -1, 0}, {0, 1e-7f, 0}, {0, 0, 0}, {0, 0, -1}, {1e-20f, 1, 0}};
+    for (int i = 0; i < 100000; ++i) directions.push_back(randomUnit(rng) * (0.01f + 10.0f * float(i % 7)));
+    for (glm::vec3 d : directions) {
+        glm::quat q = LookAt(d, glm::vec3(0, 1, 0));
+        ASSERT_TRUE(finite(q)) << d.x << "," << d.y << "," << d.z;
+        ASSERT_NEAR(glm::length(q), 1.0f, 1e-5f);
+        if (glm::length(d) > 0) {
+            EXPECT_LT(glm::length(q * glm::vec3(0, 0, 1) - glm::normalize(d)), 1e-4f);
+        }
+    }
+}
+
+TEST(Stability, TextLookAtIsNaNForADirectionParallelToUp) {
+    EXPECT_FALSE(finite(ogl::baseline::LookAt(glm::vec3(0, 1, 0), glm::vec3(0, 1, 0))));
+    EXPECT_FALSE(finite(ogl::baseline::LookAt(glm::vec3(0, 0, 0), glm::vec3(0, 1, 0))));
+}
+
+// RotateTowards never overshoots, turns exactly maxAngle per step, and arrives in
+// ceil(angle / maxAngle) steps (one fewer within kArrivalSlack of an integer ratio).
+TEST(Stability, RotateTowardsStepsExactlyAndArrivesOnTime) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> angle(0.0f, 3.14159f), step(0.01f, 1.0f);
+    for (int i = 0; i < 2000; ++i) {
+        glm::quat target = glm::angleAxis(angle(rng), randomUnit(rng));
+        glm::quat q = glm::angleAxis(angle(rng), randomUnit(rng));
+        if (i % 2) target = -target;  // the same rotation: must take the short path anyway
+        float maxAngle = step(rng);
+        float gap = ogl::angleBetween(q, target);
+        int expected = int(std::ceil(gap / maxAngle));
+        int steps = 0;
+        while (!ogl::sameRotation(q, target, 1e-6f) && steps < 1000) {
+            float before = ogl::angleBetween(q, target);
+            glm::quat next = RotateTowards(q, target, maxAngle);
+            ASSERT_TRUE(finite(next));
+            float turned = ogl::angleBetween(q, next), after = ogl::angleBetween(next, target);
+            ASSERT_LE(turned, maxAngle + 1e-4f) << "overshoot";
+            ASSERT_LE(after, before) << "moved away";
+            if (after > 0) {
+                ASSERT_NEAR(turned, maxAngle, 1e-4f);
+            }
+            q = next;
+            ++steps;
+        }
+        EXPECT_TRUE(steps == expected || steps == expected - 1) << "gap " << gap << " max " << maxAngle;
+    }
+}
+
+TEST(Stability, TextRotateTowardsTurnsUpToTwiceMaxAngle) {
+    glm::quat q1(1, 0, 0, 0), q2 = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));
+    glm::quat next = ogl::baseline::RotateTowards(q1, q2, glm::radians(30.0f));
+    EXPECT_GT(ogl::angleBetween(q1, next), glm::radians(50.0f));  // asked for 30°
+}
+
+// The camera after 10^6 simulated seconds of turning (one-second frames, 37 px each): the yaw
+// stays in [-π, π], keeps float precision (a 1 px turn still moves it by mouseSpeed), and
+// stays within 0.12 rad of a double-precision reference (10^6 float additions near π, each
+// rounded by at most half an ulp, 1.2e-7); the pitch never passes ±89.9°.
+TEST(Stability, CameraYawAndPitchAfterAMillionSecondsOfTurning) {
+    ogl::Controls c;
+    ogl::InputState in;
+    in.deltaTime = 1.0;
+    c.update(in);
+    double reference = c.horizontalAngle;
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> pitch(-400.0, 400.0);
+    for (int second = 0; second < 1000000; ++second) {
+        in.cursorX -= 37.0;
+        in.cursorY += pitch(rng);
+        c.update(in);
+        reference += 0.005 * 37.0;
+        ASSERT_LE(std::fabs(c.horizontalAngle), float(M_PI) + 1e-6f);
+        ASSERT_LE(std::fabs(c.verticalAngle), ogl::Controls::kMaxPitch);
+    }
+    EXPECT_NEAR(std::remainder(double(c.horizontalAngle) - reference, 2 * M_PI), 0.0, 0.12);
+    float before = c.horizontalAngle;
+    in.cursorX -= 1.0;
+    c.update(in);
+    EXPECT_NEAR(std::remainder(double(c.horizontalAngle) - before, 2 * M_PI), 0.005, 1e-6);
+    glm::mat4 v = c.viewMatrix();
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) ASSERT_TRUE(std::isfinite(v[i][j]));
+}
+
+// The text accumulates the yaw without bound: after the same million seconds it is ~185,000
+// rad, where a float's ulp is 0.016 rad, so a 1 px turn (0.005 rad) is lost altogether.
+TEST(Stability, TextUnboundedYawLosesSmallTurnsAfterLongTurning) {
+    float horizontalAngle = 3.14f;
+    for (int second = 0; second < 1000000; ++second) horizontalAngle += 0.005f * 37.0f;
+    float before = horizontalAngle;
+    horizontalAngle += 0.005f * 1.0f;
+    EXPECT_EQ(horizontalAngle, before);
+}
+
+// Tangent bases of degenerate triangles: finite, unit tangents orthogonal to the normal.
+TEST(Stability, TangentBasisOfDegenerateTriangles) {
+    struct Case {
+        const char* name;
+        glm::vec3 p[3];
+        glm::vec2 uv[3];
+        glm::vec3 n;
+    };
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const Case cases[] = {
+        {"all UVs equal", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0.5f, 0.5f}, {0.5f, 0.5f}, {0.5f, 0.5f}}, {0, 0, 1}},
+        {"collinear UVs", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0}, {0.5f, 0.5f}, {1, 1}}, {0, 0, 1}},
+        {"zero area", {{1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {{0, 0}, {1, 0}, {0, 1}}, {0, 1, 0}},
+        {"collinear points", {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}, {{0, 0}, {1, 0}, {0, 1}}, {1, 0, 0}},
+        {"huge coordinates", {{0, 0, 0}, {3e37f, 0, 0}, {0, 3e37f, 0}}, {{0, 0}, {1, 0}, {0, 1}}, {0, 0, 1}},
+        {"tiny coordinates", {{0, 0, 0}, {1e-30f, 0, 0}, {0, 1e-30f, 0}}, {{0, 0}, {1, 0}, {0, 1}}, {0, 0, 1}},
+        {"tilted non-unit normal", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0}, {1, 0}, {0, 1}}, {3, 0, 4}},
+        {"NaN UV", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{nan, 0}, {1, 0}, {0, 1}}, {0, 0, 1}},
+    };
+    for (const Case& c : cases) {
+        std::vector<glm::vec3> v(c.p, c.p + 3), n(3, c.n), t, b;
+        std::vector<glm::vec2> uv(c.uv, c.uv + 3);
+        computeTangentBasis(v, uv, n, t, b);
+        ASSERT_EQ(t.size(), 3u) << c.name;
+        for (int i = 0; i < 3; ++i) {
+            EXPECT_TRUE(finite(t[i]) && finite(b[i])) << c.name;
+            EXPECT_NEAR(glm::length(t[i]), 1.0f, 1e-5f) << c.name;
+            EXPECT_NEAR(glm::dot(t[i], glm::normalize(c.n)), 0.0f, 1e-5f) << c.name;
+        }
+    }
+}
+
+// The indexer's documented rule: -0.0 and +0.0 are one vertex, and so are NaNs.
+TEST(Stability, IndexerMergesSignedZerosAndNaNs) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<glm::vec3> v = {{0.0f, 1, 2}, {-0.0f, 1, 2}, {nan, 1, 2}, {nan, 1, 2}, {-nan, 1, 2}, {3, 4, 5}};
+    std::vector<glm::vec2> uv(v.size(), glm::vec2(0));
+    std::vector<glm::vec3> n(v.size(), glm::vec3(0, 0, 1)), ov, on;
+    std::vector<glm::vec2> ouv;
+    std::vector<unsigned int> idx;
+    indexVBO(v, uv, n, idx, ov, ouv, on);
+    EXPECT_EQ(ov.size(), 3u);
+    EXPECT_EQ(idx, (std::vector<unsigned int>{0, 0, 1, 1, 1, 2}));
+}
