@@ -73,6 +73,9 @@ add_subdirectory(tutorial12_extensions)
 add_subdirectory(tutorial13_normal_mapping)
 add_subdirectory(tutorial14_render_to_texture)
 add_subdirectory(tutorial17_rotations)
+add_subdirectory(tutorial18_particles)
+
+add_subdirectory(bench)
 
 if(OGL_BUILD_TESTS)
   add_subdirectory(tests)

@@ -15,7 +15,8 @@ set(OGL_ASSET_FILES
   uvtemplate.bmp uvtemplate.tga uvtemplate.DDS uvmap.DDS
   cube.obj cube.mtl suzanne.obj
   cylinder.obj cylinder.mtl diffuse.DDS normal.bmp specular.DDS
-  Holstein.DDS)
+  Holstein.DDS
+  particle.DDS ExampleBillboard.DDS)
 set(OGL_ASSET_DIR ${CMAKE_BINARY_DIR}/assets)
 set_property(GLOBAL PROPERTY OGL_ASSET_FILES ${OGL_ASSET_FILES})
 set_property(GLOBAL PROPERTY OGL_ASSET_DIR ${OGL_ASSET_DIR})

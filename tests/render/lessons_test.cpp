@@ -122,3 +122,49 @@ TEST(Lesson, DeliberateErrorsAreEachCaughtOnBothPaths) {
     EXPECT_TRUE(contains(normal.output, "GL_KHR_debug: ")) << normal.output;
     EXPECT_TRUE(contains(normal.output, "path: errors reported by the")) << normal.output;
 }
+
+// Lesson 18: with nothing alive no particle pass runs at all (DESIGN §7); with particles, all four.
+TEST(Lesson, ParticlesWithNothingAliveRunNoParticlePass) {
+    auto frameLines = [](const std::string& output) {
+        std::vector<std::string> lines;
+        for (size_t at = 0; (at = output.find("stats: frame ", at)) != std::string::npos; ++at)
+            lines.push_back(output.substr(at, output.find('\n', at) - at));
+        return lines;
+    };
+    const std::string run18 = lessonPath("tutorial18_particles") + " --backend egl --size 64x64 --stats --frames 3";
+    LessonRun idle = runCommand(run18 + " --rate 0");
+    EXPECT_EQ(idle.exitCode, 0) << idle.output;
+    ASSERT_EQ(frameLines(idle.output).size(), 3u) << idle.output;
+    for (const std::string& line : frameLines(idle.output)) EXPECT_FALSE(contains(line, "particles.")) << line;
+    LessonRun busy = runCommand(run18);
+    EXPECT_EQ(busy.exitCode, 0) << busy.output;
+    ASSERT_EQ(frameLines(busy.output).size(), 3u) << busy.output;
+    for (const std::string& line : frameLines(busy.output))
+        for (const char* pass : {"particles.sim ", "particles.sort ", "particles.upload ", "particles.draw "})
+            EXPECT_TRUE(contains(line, pass)) << pass << " missing in: " << line;
+}
+
+// Lesson 18: the radix sort draws exactly the image std::sort does (equal distances aside).
+TEST(Lesson, ParticlesFastSortDrawsWhatStdSortDraws) {
+    LessonRun bySort[2] = {renderLesson("tutorial18_particles", "egl", "--frames 60 --sort std"),
+                           renderLesson("tutorial18_particles", "egl", "--frames 60 --sort fast")};
+    for (const LessonRun& run : bySort) ASSERT_EQ(run.exitCode, 0) << run.output;
+    ogl::ImageDiff d = ogl::compareImages(bySort[0].image, bySort[1].image, 0);
+    EXPECT_TRUE(d.sameSize);
+    EXPECT_EQ(d.failing, 0u) << "max channel difference " << d.maxChannelDiff;
+}
+
+// Lesson 18: a health bar behind the camera is not drawn in the screen-space solutions (the text's
+// z < 0 test after the w division would draw it, mirrored). Looking away from it, only the clear
+// colour is left.
+TEST(Lesson, ScreenSpaceBillboardBehindTheCameraIsNotDrawn) {
+    for (const char* solution : {"2d", "fixed"}) {
+        LessonRun run = renderLesson("tutorial18_particles", "egl",
+                                     std::string("--variant billboards --camera 0,0.5,2,0,0 --billboard ") + solution);
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+        size_t other = 0;
+        for (size_t i = 0; i < run.image.rgb.size(); i += 3)
+            other += run.image.rgb[i] != 0 || run.image.rgb[i + 1] != 0 || run.image.rgb[i + 2] != 102;
+        EXPECT_EQ(other, 0u) << solution << ": pixels other than the dark blue clear colour";
+    }
+}

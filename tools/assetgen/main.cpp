@@ -14,6 +14,7 @@
 #include "cylinder.hpp"
 #include "fontatlas.hpp"
 #include "meshes.hpp"
+#include "particle_textures.hpp"
 #include "raster.hpp"
 #include "textures.hpp"
 #include "writers.hpp"
@@ -128,6 +129,14 @@ const std::vector<Asset>& assets() {
         {"normal.bmp", image([](Context&, std::string&) { return &brickTextures().normal; }, encodeBMP, "BMP 24-bit")},
         {"specular.DDS", dds([](Context&, std::string&) { return &brickTextures().specular; }, DxtFormat::DXT1)},
         {"Holstein.DDS", dds(holstein, DxtFormat::DXT5)},
+        {"particle.DDS", dds([](Context&, std::string&) {
+             static const Canvas c = makeParticle(64);
+             return &c;
+         }, DxtFormat::DXT5)},
+        {"ExampleBillboard.DDS", dds([](Context&, std::string&) {
+             static const Canvas c = makeHealthBar();
+             return &c;
+         }, DxtFormat::DXT5)},
     };
     return list;
 }

@@ -1,0 +1,12 @@
+# CPU benchmarks (DESIGN §7): programs that print numbers, not tests, so nothing here is added
+# to ctest. `cmake --build <dir> --target bench` builds and runs them.
+find_package(benchmark REQUIRED)
+find_package(tinyobjloader REQUIRED)
+
+add_executable(cpu_benchmarks cpu_benchmarks.cpp text_objloader.cpp)
+target_link_libraries(cpu_benchmarks PRIVATE ogl_common benchmark::benchmark tinyobjloader::tinyobjloader)
+target_compile_options(cpu_benchmarks PRIVATE ${OGL_WARNINGS})
+set_target_properties(cpu_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+add_custom_target(bench COMMAND cpu_benchmarks USES_TERMINAL
+  COMMENT "Running cpu_benchmarks (about 1-3 minutes)")

@@ -1,0 +1,300 @@
+#include "particles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+namespace ogl {
+
+namespace {
+
+// Uniform helpers on the raw 32-bit draws, so every platform gets the same particles.
+float random01(std::mt19937& rng) { return float(rng() >> 8) * (1.0f / 16777216.0f); }  // [0, 1)
+float randomSigned(std::mt19937& rng) { return random01(rng) * 2.0f - 1.0f; }           // [-1, 1)
+unsigned char randomByte(std::mt19937& rng) { return static_cast<unsigned char>(rng() >> 24); }
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+float squaredDistance(const glm::vec3& a, const glm::vec3& b) {
+    glm::vec3 d = a - b;
+    return glm::dot(d, d);  // glm::length2, without GLM's experimental extensions
+}
+
+}  // namespace
+
+Particle newParticle(std::mt19937& rng) {
+    Particle p;
+    p.life = kParticleLife;  // This particle will live 5 seconds.
+    p.pos = kParticleEmitter;
+    const float spread = 1.5f;
+    const glm::vec3 maindir(0.0f, 10.0f, 0.0f);
+    // One statement per draw: the order of a constructor's arguments is unspecified.
+    glm::vec3 randomdir;
+    randomdir.x = randomSigned(rng);
+    randomdir.y = randomSigned(rng);
+    randomdir.z = randomSigned(rng);
+    p.speed = maindir + randomdir * spread;
+    p.r = randomByte(rng);
+    p.g = randomByte(rng);
+    p.b = randomByte(rng);
+    p.a = static_cast<unsigned char>(randomByte(rng) / 3);
+    p.size = random01(rng) * 0.5f + 0.1f;
+    return p;
+}
+
+bool parseParticleSort(const std::string& name, ParticleSort& out) {
+    if (name == "std") out = ParticleSort::Std;
+    else if (name == "fast") out = ParticleSort::Fast;
+    else if (name == "none") out = ParticleSort::None;
+    else return false;
+    return true;
+}
+
+// Rates beyond this would overflow the int count of one frame's spawns; nobody wants them.
+static double saneRate(double rate) { return rate > 0 && rate <= 1e9 ? rate : 0.0; }
+
+ParticleSystem::ParticleSystem(const ParticleSettings& settings)
+    : ParticlesContainer_(size_t(std::max(settings.maxParticles, 0))),
+      positionSize_(4 * ParticlesContainer_.size()),
+      color_(4 * ParticlesContainer_.size()),
+      rate_(saneRate(settings.rate)),
+      gravity_(settings.gravity),
+      rng_(settings.seed) {
+    order_.reserve(ParticlesContainer_.size());
+}
+
+int ParticleSystem::emit(double dt) {
+    // A step that is not > 0 (0, negative, NaN) spawns nothing; past a second the cap below
+    // applies anyway, and infinity stays out of the sum.
+    carry_ += rate_ * (dt > 0 ? std::min(dt, 1.0) : 0.0);
+    // The billionth is for rates that divide a frame evenly in decimal but not in binary: 30/s at
+    // 1/60 s adds up to 0.99999999... on the second frame, which should spawn.
+    double due = std::floor(carry_ + 1e-9);
+    // The text's cap: at most 16 ms worth (rounded up to whole particles, so that low rates still
+    // spawn); the excess of a long frame is dropped, not caught up, or the next frame would be
+    // longer still.
+    const double cap = std::ceil(rate_ * kParticleSpawnStep - 1e-9);
+    if (due > cap) {
+        due = cap;
+        carry_ = 0.0;
+    } else {
+        carry_ -= due;
+    }
+    int n = int(due);
+    spawn(n);
+    return n;
+}
+
+void ParticleSystem::spawn(int n) {
+    const int max = MaxParticles();
+    for (int i = 0; i < n; ++i) {
+        if (count_ == max) {  // full: drop the rest, they would overwrite living particles
+            stats_.dropped += uint64_t(n - i);
+            break;
+        }
+        ++stats_.slotsInspected;  // the first free slot is always the one after the live ones
+        ParticlesContainer_[size_t(count_++)] = newParticle(rng_);
+        ++stats_.spawned;
+    }
+    orderValid_ = false;
+}
+
+void ParticleSystem::step(double dt, const glm::vec3& CameraPosition) {
+    const float delta = dt > 0 ? float(std::min(dt, kParticleMaxStep)) : 0.0f;
+    // The text's gravity, 0.5 included (see particles.hpp); the same expression as the baseline,
+    // so both round alike.
+    const glm::vec3 deltaSpeed = glm::vec3(0.0f, gravity_, 0.0f) * delta * 0.5f;
+    Particle* container = ParticlesContainer_.data();
+    int kept = 0;
+    for (int i = 0; i < count_; ++i) {
+        Particle& p = container[i];  // shortcut
+        p.life -= delta;
+        if (p.life > 0.0f) {
+            // Simulate simple physics : gravity only, no collisions
+            p.speed += deltaSpeed;
+            p.pos += p.speed * delta;
+            p.cameradistance = squaredDistance(p.pos, CameraPosition);
+            if (kept != i) container[kept] = p;  // stable compaction: spawn order is kept
+            ++kept;
+        }
+    }
+    stats_.simulated += uint64_t(count_);
+    stats_.died += uint64_t(count_ - kept);
+    for (int i = kept; i < count_; ++i) {  // the slots just freed hold stale copies: mark them dead
+        container[i].life = -1.0f;
+        container[i].cameradistance = -1.0f;
+    }
+    count_ = kept;
+    orderValid_ = false;
+}
+
+void ParticleSystem::sort(ParticleSort mode) {
+    const size_t n = size_t(count_);
+    order_.resize(n);
+    std::iota(order_.begin(), order_.end(), 0u);
+    orderValid_ = true;
+    if (mode == ParticleSort::None || n < 2) return;
+    const Particle* container = ParticlesContainer_.data();
+    if (mode == ParticleSort::Std) {
+        std::sort(order_.begin(), order_.end(),
+                  [container](uint32_t a, uint32_t b) { return container[a] < container[b]; });
+        return;
+    }
+    // LSD radix sort, 3 passes of 11 bits. A live particle's distance is >= 0 and finite, and the
+    // bits of such floats order like the floats; ~bits turns ascending into far-to-near.
+    keys_.resize(n), keysScratch_.resize(n), scratch_.resize(n);
+    constexpr int kBits = 11, kBuckets = 1 << kBits, kPasses = 3;
+    uint32_t histogram[kPasses][kBuckets] = {};
+    for (size_t i = 0; i < n; ++i) {
+        uint32_t bits;
+        std::memcpy(&bits, &container[i].cameradistance, sizeof bits);
+        uint32_t key = ~bits;
+        keys_[i] = key;
+        for (int pass = 0; pass < kPasses; ++pass) ++histogram[pass][(key >> (kBits * pass)) & (kBuckets - 1)];
+    }
+    for (int pass = 0; pass < kPasses; ++pass) {
+        uint32_t* h = histogram[pass];
+        const int shift = kBits * pass;
+        if (h[(keys_[0] >> shift) & (kBuckets - 1)] == n) continue;  // every key has this digit
+        uint32_t sum = 0;
+        for (int b = 0; b < kBuckets; ++b) {  // counts to starting offsets
+            uint32_t c = h[b];
+            h[b] = sum;
+            sum += c;
+        }
+        for (size_t i = 0; i < n; ++i) {
+            uint32_t at = h[(keys_[i] >> shift) & (kBuckets - 1)]++;
+            keysScratch_[at] = keys_[i];
+            scratch_[at] = order_[i];
+        }
+        keys_.swap(keysScratch_);
+        order_.swap(scratch_);
+    }
+}
+
+void ParticleSystem::fillBuffers() {
+    const bool ordered = orderValid_ && order_.size() == size_t(count_);
+    float* xyzs = positionSize_.data();
+    unsigned char* rgba = color_.data();
+    for (int i = 0; i < count_; ++i) {
+        const Particle& p = ParticlesContainer_[ordered ? order_[size_t(i)] : size_t(i)];
+        // Fill the GPU buffer
+        xyzs[4 * i + 0] = p.pos.x;
+        xyzs[4 * i + 1] = p.pos.y;
+        xyzs[4 * i + 2] = p.pos.z;
+        xyzs[4 * i + 3] = p.size;
+        rgba[4 * i + 0] = p.r;
+        rgba[4 * i + 1] = p.g;
+        rgba[4 * i + 2] = p.b;
+        rgba[4 * i + 3] = p.a;
+    }
+}
+
+bool ParticleSystem::consistent(std::string* why) const {
+    auto fail = [why](const std::string& what) {
+        if (why) *why = what;
+        return false;
+    };
+    const int max = MaxParticles();
+    if (count_ < 0 || count_ > max) return fail("live count " + std::to_string(count_) + " outside [0, max]");
+    if (stats_.spawned - stats_.died != uint64_t(count_)) return fail("spawned - died != live count");
+    for (int i = 0; i < max; ++i) {
+        const Particle& p = ParticlesContainer_[size_t(i)];
+        bool alive = p.life > 0.0f;
+        if (i < count_ && !(alive && std::isfinite(p.life) && finite(p.pos) && finite(p.speed) &&
+                            std::isfinite(p.cameradistance)))
+            return fail("live slot " + std::to_string(i) + " is dead or not finite");
+        if (i >= count_ && alive) return fail("free slot " + std::to_string(i) + " is alive");
+    }
+    if (orderValid_) {
+        if (order_.size() != size_t(count_)) return fail("draw order has the wrong length");
+        std::vector<char> seen(size_t(count_), 0);
+        for (uint32_t k : order_) {
+            if (k >= uint32_t(count_) || seen[k]) return fail("draw order is not a permutation");
+            seen[k] = 1;
+        }
+    }
+    return true;
+}
+
+namespace baseline {
+
+ParticleSystem::ParticleSystem(const ParticleSettings& settings)
+    : ParticlesContainer(size_t(std::max(settings.maxParticles, 1))),
+      MaxParticles(int(ParticlesContainer.size())),
+      g_particule_position_size_data(4 * ParticlesContainer.size()),
+      g_particule_color_data(4 * ParticlesContainer.size()),
+      rate(saneRate(settings.rate)),
+      gravity(settings.gravity),
+      rng(settings.seed) {}
+
+void ParticleSystem::spawn(double delta) {
+    // Generate 10 new particule each millisecond, but limit this to 16 ms (60 fps). Compared
+    // before the int conversion only so that a huge delta is not undefined behaviour.
+    const int cap = (int)(0.016f * rate);
+    const double wanted = delta * rate;
+    int newparticles = wanted > cap ? cap : wanted > 0 ? (int)wanted : 0;
+    for (int i = 0; i < newparticles; i++) {
+        int particleIndex = FindUnusedParticle();
+        ParticlesContainer[size_t(particleIndex)] = newParticle(rng);
+    }
+}
+
+int ParticleSystem::FindUnusedParticle() {
+    for (int i = LastUsedParticle; i < MaxParticles; i++) {
+        ++slotsInspected;
+        if (ParticlesContainer[size_t(i)].life < 0) {
+            LastUsedParticle = i;
+            return i;
+        }
+    }
+    for (int i = 0; i < LastUsedParticle; i++) {
+        ++slotsInspected;
+        if (ParticlesContainer[size_t(i)].life < 0) {
+            LastUsedParticle = i;
+            return i;
+        }
+    }
+    return 0;  // All particles are taken, override the first one
+}
+
+void ParticleSystem::simulate(double delta, const glm::vec3& CameraPosition) {
+    ParticlesCount = 0;
+    for (int i = 0; i < MaxParticles; i++) {
+        Particle& p = ParticlesContainer[size_t(i)];  // shortcut
+        if (p.life > 0.0f) {
+            // Decrease life
+            p.life -= delta;
+            if (p.life > 0.0f) {
+                // Simulate simple physics : gravity only, no collisions
+                p.speed += glm::vec3(0.0f, gravity, 0.0f) * (float)delta * 0.5f;
+                p.pos += p.speed * (float)delta;
+                p.cameradistance = squaredDistance(p.pos, CameraPosition);
+                // Fill the GPU buffer
+                g_particule_position_size_data[size_t(4 * ParticlesCount + 0)] = p.pos.x;
+                g_particule_position_size_data[size_t(4 * ParticlesCount + 1)] = p.pos.y;
+                g_particule_position_size_data[size_t(4 * ParticlesCount + 2)] = p.pos.z;
+                g_particule_position_size_data[size_t(4 * ParticlesCount + 3)] = p.size;
+                g_particule_color_data[size_t(4 * ParticlesCount + 0)] = p.r;
+                g_particule_color_data[size_t(4 * ParticlesCount + 1)] = p.g;
+                g_particule_color_data[size_t(4 * ParticlesCount + 2)] = p.b;
+                g_particule_color_data[size_t(4 * ParticlesCount + 3)] = p.a;
+            } else {
+                // Particles that just died will be put at the end of the buffer in SortParticles();
+                p.cameradistance = -1.0f;
+            }
+            ParticlesCount++;  // the text's place: it counts the particle that just died too
+        }
+    }
+}
+
+void ParticleSystem::SortParticles() { std::sort(ParticlesContainer.begin(), ParticlesContainer.end()); }
+
+int ParticleSystem::aliveCount() const {
+    return int(std::count_if(ParticlesContainer.begin(), ParticlesContainer.end(),
+                             [](const Particle& p) { return p.life > 0.0f; }));
+}
+
+}  // namespace baseline
+}  // namespace ogl

@@ -1,0 +1,262 @@
+// Tutorial 18: billboards and particles. `--variant billboards`: lesson 4's cube with a health bar
+// above it, in the text's four ways (--billboard). `--variant particles` (the default): a fountain
+// of instanced, sorted, blended particles; the container is in common/particles.
+#include <GL/glew.h>
+
+#include <cmath>
+#include <random>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "common/app.hpp"
+#include "common/billboard.hpp"
+#include "common/controls.hpp"
+#include "common/cube.hpp"
+#include "common/particles.hpp"
+#include "common/shader.hpp"
+#include "common/texture.hpp"
+
+// The 4 corners of a billboard or particle, drawn as a GL_TRIANGLE_STRIP (the text's prose says
+// 6 vertices and two triangles; its data and draw call use these 4).
+static const GLfloat g_vertex_buffer_data[] = {
+    -0.5f, -0.5f, 0.0f,  0.5f, -0.5f, 0.0f,  -0.5f, 0.5f, 0.0f,  0.5f, 0.5f, 0.0f,
+};
+
+// A new GL_ARRAY_BUFFER with `size` bytes of `data` (NULL: allocated, not filled).
+static GLuint makeBuffer(GLsizeiptr size, const void* data, GLenum usage) {
+    GLuint buffer;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, size, data, usage);
+    return buffer;
+}
+
+static int billboards(ogl::App& app) {
+    GLuint programID = LoadShaders("Billboard.vertexshader", "Billboard.fragmentshader");
+    GLuint cubeProgramID = LoadShaders("TransformVertexShader.vertexshader", "ColorFragmentShader.fragmentshader");
+    if (!programID || !cubeProgramID) return app.fail("cannot build the shader programs");
+    GLuint CameraRight_worldspace_ID = glGetUniformLocation(programID, "CameraRight_worldspace");
+    GLuint CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
+    GLuint ViewProjMatrixID = glGetUniformLocation(programID, "VP");
+    GLuint BillboardPosID = glGetUniformLocation(programID, "BillboardPos");
+    GLuint BillboardSizeID = glGetUniformLocation(programID, "BillboardSize");
+    GLuint BillboardModeID = glGetUniformLocation(programID, "BillboardMode");
+    GLuint LifeLevelID = glGetUniformLocation(programID, "LifeLevel");
+    GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
+    GLuint MatrixID = glGetUniformLocation(cubeProgramID, "MVP");
+
+    GLuint Texture = loadDDS("ExampleBillboard.DDS");
+    if (!Texture) return app.fail("cannot load the texture");
+
+    // Lesson 4's cube with random vertex colours from --seed.
+    GLfloat g_color_buffer_data[12 * 3 * 3];
+    std::mt19937 rng(app.seed());
+    for (GLfloat& c : g_color_buffer_data) c = float(rng() >> 8) * (1.0f / 16777216.0f);
+    GLuint vertexbuffer =
+        makeBuffer(sizeof(ogl::cube::g_vertex_buffer_data), ogl::cube::g_vertex_buffer_data, GL_STATIC_DRAW);
+    GLuint colorbuffer = makeBuffer(sizeof(g_color_buffer_data), g_color_buffer_data, GL_STATIC_DRAW);
+    GLuint billboard_vertex_buffer = makeBuffer(sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
+
+    const std::string solution = app.knob("billboard");
+    while (app.frame()) {
+        auto pass = app.pass("scene");
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        computeMatricesFromInputs();
+        glm::mat4 ViewMatrix = getViewMatrix();
+        glm::mat4 ViewProjectionMatrix = getProjectionMatrix() * ViewMatrix;
+
+        // The cube, scaled down to 0.4 m.
+        glm::mat4 MVP = ViewProjectionMatrix * glm::scale(glm::mat4(1.0f), glm::vec3(0.2f));
+        glUseProgram(cubeProgramID);
+        glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
+        glEnableVertexAttribArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glEnableVertexAttribArray(1);
+        glBindBuffer(GL_ARRAY_BUFFER, colorbuffer);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glDrawArrays(GL_TRIANGLES, 0, 12 * 3);
+        glDisableVertexAttribArray(1);
+
+        // The health bar: 1m*12cm, matching its texture's 256*32, above the cube.
+        glm::vec3 BillboardPos(0.0f, 0.5f, 0.0f);
+        glm::vec2 BillboardSize(1.0f, 0.125f);
+        // The camera's right and up in world space: the view matrix's first two rows.
+        glm::vec3 CameraRight_worldspace(ViewMatrix[0][0], ViewMatrix[1][0], ViewMatrix[2][0]);
+        glm::vec3 CameraUp_worldspace(ViewMatrix[0][1], ViewMatrix[1][1], ViewMatrix[2][1]);
+        int mode = 0;
+        if (solution == "vertical") {  // solution 4: turn about the world's Y axis only
+            CameraRight_worldspace =
+                ogl::verticalBillboardRight(BillboardPos, ogl::controls().position, CameraRight_worldspace);
+            CameraUp_worldspace = glm::vec3(0.0f, 1.0f, 0.0f);
+        } else if (solution == "2d" || solution == "fixed") {
+            // Screen-space solutions: nothing to draw for a centre behind the camera. The text
+            // divides by w, then tests z < 0, which lets points behind the camera through.
+            glm::vec2 ndc;
+            if (!ogl::billboardScreenPosition(ViewProjectionMatrix, BillboardPos, ndc)) continue;
+            // A constant size in pixels: half the texture's 256x32.
+            BillboardSize = glm::vec2(2.0f * 128.0f / float(app.width()), 2.0f * 16.0f / float(app.height()));
+            mode = solution == "fixed" ? 1 : 2;
+            if (mode == 2) BillboardPos = glm::vec3(ndc, 0.0f);
+        }
+        float LifeLevel = float(std::sin(app.time()) * 0.1 + 0.7);
+
+        // Blending for the bar only: the cube's shader writes no alpha (a vec3 colour).
+        glEnable(GL_BLEND);
+        if (mode == 2) glDisable(GL_DEPTH_TEST);  // solution 1 is always on top
+        glUseProgram(programID);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, Texture);
+        glUniform1i(TextureID, 0);
+        glUniform3fv(CameraRight_worldspace_ID, 1, &CameraRight_worldspace[0]);
+        glUniform3fv(CameraUp_worldspace_ID, 1, &CameraUp_worldspace[0]);
+        glUniform3fv(BillboardPosID, 1, &BillboardPos[0]);
+        glUniform2fv(BillboardSizeID, 1, &BillboardSize[0]);
+        glUniform1i(BillboardModeID, mode);
+        glUniform1f(LifeLevelID, LifeLevel);
+        glUniformMatrix4fv(ViewProjMatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
+        glBindBuffer(GL_ARRAY_BUFFER, billboard_vertex_buffer);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        glDisableVertexAttribArray(0);
+        glDisable(GL_BLEND);
+        glEnable(GL_DEPTH_TEST);
+    }
+
+    for (GLuint buffer : {vertexbuffer, colorbuffer, billboard_vertex_buffer}) glDeleteBuffers(1, &buffer);
+    glDeleteProgram(programID);
+    glDeleteProgram(cubeProgramID);
+    glDeleteTextures(1, &Texture);
+    return 0;
+}
+
+static int particles(ogl::App& app) {
+    ogl::ParticleSettings settings;
+    settings.maxParticles = int(app.knobNumber("max-particles"));
+    settings.rate = app.knobNumber("rate");
+    settings.gravity = float(app.knobNumber("gravity"));
+    settings.seed = app.seed();
+    ogl::ParticleSort sort = ogl::ParticleSort::Fast;
+    ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
+    const int MaxParticles = settings.maxParticles;
+    ogl::ParticleSystem ParticlesContainer(settings);
+
+    GLuint programID = LoadShaders("Particle.vertexshader", "Particle.fragmentshader");
+    if (!programID) return app.fail("cannot build the shader program");
+    GLuint CameraRight_worldspace_ID = glGetUniformLocation(programID, "CameraRight_worldspace");
+    GLuint CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
+    GLuint ViewProjMatrixID = glGetUniformLocation(programID, "VP");
+    GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
+    GLuint Texture = loadDDS("particle.DDS");
+    if (!Texture) return app.fail("cannot load the texture");
+
+    // The quad, shared by every instance; then one x,y,z,size and one r,g,b,a per particle,
+    // allocated empty (NULL) and streamed every frame.
+    GLuint billboard_vertex_buffer = makeBuffer(sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
+    GLuint particles_position_buffer = makeBuffer(MaxParticles * 4 * sizeof(GLfloat), NULL, GL_STREAM_DRAW);
+    GLuint particles_color_buffer = makeBuffer(MaxParticles * 4 * sizeof(GLubyte), NULL, GL_STREAM_DRAW);
+
+    // The attributes, once: the VAO keeps them, and orphaning keeps the buffers' names.
+    glEnableVertexAttribArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, billboard_vertex_buffer);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+    glEnableVertexAttribArray(1);
+    glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);  // x + y + z + size => 4
+    glEnableVertexAttribArray(2);
+    glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
+    // normalized: the unsigned char[4] arrives in the shader as a vec4 in 0..1
+    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)0);
+    glVertexAttribDivisor(0, 0);  // particles vertices : always reuse the same 4 vertices -> 0
+    glVertexAttribDivisor(1, 1);  // positions : one per quad (its center) -> 1
+    glVertexAttribDivisor(2, 1);  // color : one per quad -> 1
+
+    while (app.frame()) {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        double delta = app.deltaTime();
+        computeMatricesFromInputs();
+        glm::mat4 ViewMatrix = getViewMatrix();
+        glm::vec3 CameraPosition(glm::inverse(ViewMatrix)[3]);  // the text uses it without defining it
+        glm::mat4 ViewProjectionMatrix = getProjectionMatrix() * ViewMatrix;
+
+        // Nothing alive and nothing to spawn: no particle work at all.
+        if (ParticlesContainer.ParticlesCount() == 0 && ParticlesContainer.rate() == 0) continue;
+        {
+            auto pass = app.pass("particles.sim");
+            ParticlesContainer.simulate(delta, CameraPosition);
+        }
+        int ParticlesCount = ParticlesContainer.ParticlesCount();
+        if (ParticlesCount == 0) continue;
+        if (sort != ogl::ParticleSort::None) {  // far to near, before the upload: this frame's order
+            auto pass = app.pass("particles.sort");
+            ParticlesContainer.sort(sort);
+        }
+        {
+            auto pass = app.pass("particles.upload");
+            ParticlesContainer.fillBuffers();
+            // Buffer orphaning: a fresh store each frame, so the driver need not wait for the GPU
+            // to finish drawing the last one (http://www.opengl.org/wiki/Buffer_Object_Streaming).
+            glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
+            glBufferData(GL_ARRAY_BUFFER, MaxParticles * 4 * sizeof(GLfloat), NULL, GL_STREAM_DRAW);
+            glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLfloat) * 4,
+                            ParticlesContainer.g_particule_position_size_data());
+            glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
+            glBufferData(GL_ARRAY_BUFFER, MaxParticles * 4 * sizeof(GLubyte), NULL, GL_STREAM_DRAW);
+            glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLubyte) * 4,
+                            ParticlesContainer.g_particule_color_data());
+        }
+        auto pass = app.pass("particles.draw");
+        glEnable(GL_BLEND);
+        // Depth test on, so scene geometry would hide particles behind it; depth writes off, so a
+        // particle's transparent corners never hide the ones drawn after it (with --sort none too).
+        glDepthMask(GL_FALSE);
+        glUseProgram(programID);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, Texture);
+        glUniform1i(TextureID, 0);
+        glUniform3f(CameraRight_worldspace_ID, ViewMatrix[0][0], ViewMatrix[1][0], ViewMatrix[2][0]);
+        glUniform3f(CameraUp_worldspace_ID, ViewMatrix[0][1], ViewMatrix[1][1], ViewMatrix[2][1]);
+        glUniformMatrix4fv(ViewProjMatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
+        // ParticlesCount instances of the 4-vertex strip: like that many glDrawArrays, but faster.
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, ParticlesCount);
+        glDepthMask(GL_TRUE);  // glClear writes depth only through the mask
+    }
+
+    for (GLuint buffer : {billboard_vertex_buffer, particles_position_buffer, particles_color_buffer})
+        glDeleteBuffers(1, &buffer);
+    glDeleteProgram(programID);
+    glDeleteTextures(1, &Texture);
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    ogl::App app(argc, argv, "Tutorial 18 - Billboards and particles",
+                 {ogl::Knob::choice("variant", "particles", "a health-bar billboard, or the particle fountain",
+                                    {"billboards", "particles"}),
+                  ogl::Knob::choice("billboard", "3d",
+                                    "billboards: 2d (screen position from the CPU), 3d (faces the camera), "
+                                    "fixed (constant pixel size), vertical (turns about Y only)",
+                                    {"2d", "3d", "fixed", "vertical"}),
+                  ogl::Knob::number("max-particles", 100000, "particles: container size", 1, 1e7),
+                  ogl::Knob::number("rate", 10000, "particles: new ones a second, at most 16 ms worth a frame", 0, 1e7),
+                  ogl::Knob::number("gravity", -9.81, "particles: g along y (they fall with g/2)", -1e3, 1e3),
+                  ogl::Knob::choice("sort", "fast", "particles: far-to-near sort: std::sort, radix sort, or none",
+                                    {"std", "fast", "none"}),
+                  ogl::cameraKnob()});
+    if (!app.ok()) return app.exitCode();
+
+    glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);  // enabled only where something is translucent
+    GLuint VertexArrayID;
+    glGenVertexArrays(1, &VertexArrayID);
+    glBindVertexArray(VertexArrayID);
+
+    if (app.knob("variant") == "billboards") billboards(app);
+    else particles(app);
+
+    glDeleteVertexArrays(1, &VertexArrayID);
+    return app.exitCode();
+}
