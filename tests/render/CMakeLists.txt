@@ -27,7 +27,7 @@ add_test(NAME window.tutorial02_red_triangle
 set_tests_properties(window.tutorial02_red_triangle PROPERTIES LABELS "render;window" TIMEOUT 180)
 
 # Checks from first principles, and how the lessons behave as programs (files, flags).
-add_executable(render_checks firstprinciples_test.cpp lessons_test.cpp text_test.cpp lesson_runner.cpp)
+add_executable(render_checks firstprinciples_test.cpp lessons_test.cpp text_test.cpp shadow_test.cpp lesson_runner.cpp)
 target_link_libraries(render_checks PRIVATE ogl_common GTest::gtest_main)
 target_compile_options(render_checks PRIVATE ${OGL_WARNINGS})
 target_compile_definitions(render_checks PRIVATE OGL_BUILD_DIR="${CMAKE_BINARY_DIR}")

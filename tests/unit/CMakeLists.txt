@@ -8,6 +8,8 @@ target_link_libraries(unit_tests PRIVATE ogl_common GTest::gtest_main)
 find_package(tinyobjloader REQUIRED)
 target_link_libraries(unit_tests PRIVATE tinyobjloader::tinyobjloader)
 add_dependencies(unit_tests assetgen)  # the assetgen tests run it
+target_link_libraries(unit_tests PRIVATE lightmap_bake)  # lightmap_test: the baker's code
+add_dependencies(unit_tests lightmapbaker)  # and its command line
 target_compile_options(unit_tests PRIVATE ${OGL_WARNINGS})
 target_compile_definitions(unit_tests PRIVATE OGL_BUILD_DIR="${CMAKE_BINARY_DIR}"
                                               OGL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -13,9 +13,11 @@
 #include "bricks.hpp"
 #include "cylinder.hpp"
 #include "fontatlas.hpp"
+#include "lightmap_room.hpp"
 #include "meshes.hpp"
 #include "particle_textures.hpp"
 #include "raster.hpp"
+#include "room_thickwalls.hpp"
 #include "textures.hpp"
 #include "writers.hpp"
 
@@ -123,6 +125,8 @@ const std::vector<Asset>& assets() {
         {"cube.obj", obj(makeCube)},
         {"cube.mtl", text(cubeMaterialFile, "MTL, material Material_ray.png")},
         {"suzanne.obj", obj(makeSuzanne)},
+        {"room_thickwalls.obj", obj(makeRoomThickwalls)},
+        {"room.obj", obj(makeLightmapRoom)},
         {"cylinder.obj", obj(makeCylinder)},
         {"cylinder.mtl", text(cylinderMaterialFile, "MTL, material Bricks")},
         {"diffuse.DDS", dds([](Context&, std::string&) { return &brickTextures().diffuse; }, DxtFormat::DXT1)},

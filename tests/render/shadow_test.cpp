@@ -1,0 +1,302 @@
+// Lesson 16 from first principles. The room's boxes (tools/assetgen/room_thickwalls.hpp), the
+// light and the camera say which floor points a pillar shadows and which are open; rendered,
+// the shadowed point must be darker than an open one nearby under every filter and both lights,
+// by the darkness the shader promises, and alike without shadows. The simple variant's acne
+// shows as dark speckles on open floor; the bias (or culling front faces) removes them.
+// These run on egl only: render.tutorial16_shadowmaps*.egl_vs_osmesa holds osmesa to the same
+// pictures for every filter.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/controls.hpp"
+#include "lesson_runner.hpp"
+#include "tools/assetgen/room_thickwalls.hpp"
+
+namespace {
+
+const int W = 512, H = 384;
+const char* kLesson = "tutorial16_shadowmaps";
+// Above the room's open side (+x), looking across it: the shadows fall sideways in the picture.
+const std::string kCamera = "11,7,3,-110,-32";
+// tutorial16's light: the directional light's direction towards it, the spot light's position.
+const glm::vec3 kLightInvDir(0.5f, 2, 2), kLightPos(5, 20, 20);
+const float kFloorY = assetgen::kRoomFloorY;
+
+// Whether the segment o + t*d, t in (0, tMax], passes through box b (slab test).
+bool hits(glm::vec3 o, glm::vec3 d, float tMax, const assetgen::RoomBox& b) {
+    float t0 = 1e-4f, t1 = tMax;
+    for (int k = 0; k < 3; ++k) {
+        if (d[k] == 0.0f) {
+            if (o[k] < b.min[k] || o[k] > b.max[k]) return false;
+            continue;
+        }
+        float a = (b.min[k] - o[k]) / d[k], c = (b.max[k] - o[k]) / d[k];
+        t0 = std::max(t0, std::min(a, c));
+        t1 = std::min(t1, std::max(a, c));
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
+bool blocked(glm::vec3 from, glm::vec3 d, float tMax) {
+    for (const assetgen::RoomBox& b : assetgen::kRoomBoxes)
+        if (hits(from, d, tMax, b)) return true;
+    return false;
+}
+
+bool inShadow(glm::vec3 p, bool spot) {
+    glm::vec3 o = p + glm::vec3(0, 1e-3f, 0);  // just above the floor's top, out of its slab
+    return spot ? blocked(o, kLightPos - o, 1.0f) : blocked(o, kLightInvDir, std::numeric_limits<float>::infinity());
+}
+
+// The camera the lesson gets from --camera, on a 512x384 framebuffer.
+struct Camera {
+    glm::vec3 position;
+    glm::mat4 vp;
+    Camera() {
+        ogl::Controls c;
+        c.setPose(kCamera);
+        ogl::InputState in;
+        in.width = W, in.height = H;
+        c.update(in);
+        position = c.position;
+        vp = c.projectionMatrix() * c.viewMatrix();
+    }
+    glm::vec2 toPixel(glm::vec3 p) const {  // window pixel, y down
+        glm::vec4 clip = vp * glm::vec4(p, 1.0f);
+        glm::vec3 ndc = glm::vec3(clip) / clip.w;
+        return {(ndc.x + 1.0f) * 0.5f * W, (1.0f - ndc.y) * 0.5f * H};
+    }
+    bool sees(glm::vec3 p) const {
+        glm::vec2 px = toPixel(p);
+        glm::vec3 o = p + glm::vec3(0, 1e-3f, 0);
+        return px.x > 4 && px.x < W - 4 && px.y > 4 && px.y < H - 4 && !blocked(o, position - o, 1.0f);
+    }
+};
+
+// Every point of the floor within `margin` (in x and z) of p is shadowed (or every one lit), and
+// the camera sees p.
+bool uniformly(glm::vec3 p, bool spot, bool shadowed, float margin, const Camera& cam) {
+    for (float dx : {-margin, 0.0f, margin})
+        for (float dz : {-margin, 0.0f, margin})
+            if (inShadow(p + glm::vec3(dx, 0, dz), spot) != shadowed) return false;
+    return cam.sees(p);
+}
+
+// Deep in the first pillar's shadow: its centre, carried along the light's rays to the floor.
+glm::vec3 pillarShadowPoint(bool spot) {
+    const assetgen::RoomBox& pillar = assetgen::kRoomBoxes[3];
+    glm::vec3 c((pillar.min[0] + pillar.max[0]) / 2, (pillar.min[1] + pillar.max[1]) / 2,
+                (pillar.min[2] + pillar.max[2]) / 2);
+    glm::vec3 d = spot ? c - kLightPos : -kLightInvDir;  // away from the light
+    return c + d * ((kFloorY - c.y) / d.y);
+}
+
+// The open floor point nearest to p (on a 0.1 grid), lit with a margin.
+glm::vec3 nearestLitPoint(glm::vec3 p, bool spot, const Camera& cam) {
+    glm::vec3 best(0);
+    float bestDistance = 1e9f;
+    for (float x = -7.0f; x <= 7.0f; x += 0.1f)
+        for (float z = -7.0f; z <= 7.0f; z += 0.1f) {
+            glm::vec3 q(x, kFloorY, z);
+            float d = glm::length(q - p);
+            if (d < bestDistance && uniformly(q, spot, false, 0.3f, cam)) best = q, bestDistance = d;
+        }
+    return best;
+}
+
+double luma(const uint8_t* p) { return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]; }
+
+// Mean luma of the 3x3 pixels around a pixel position.
+double lumaAround(const ogl::Image& img, glm::vec2 px) {
+    double sum = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) sum += luma(img.at(int(px.x) + dx, int(px.y) + dy));
+    return sum / 9;
+}
+
+// cosTheta of the floor (normal +y) for each light at p.
+float floorCosTheta(glm::vec3 p, bool spot) { return glm::normalize(spot ? kLightPos - p : kLightInvDir).y; }
+
+LessonRun render(const std::string& flags) {
+    return renderLesson(kLesson, "egl", "--camera " + kCamera + " " + flags);
+}
+
+const char* lightFlag(bool spot) { return spot ? "--light spot" : "--light directional"; }
+
+class ShadowFilter : public ::testing::TestWithParam<std::tuple<bool, std::string>> {};
+
+}  // namespace
+
+TEST_P(ShadowFilter, PillarsShadowIsDarkerThanOpenFloorByTheShadersDarkness) {
+    const bool spot = std::get<0>(GetParam());
+    const std::string filter = std::get<1>(GetParam());
+    Camera cam;
+    glm::vec3 dark = pillarShadowPoint(spot);
+    ASSERT_TRUE(uniformly(dark, spot, true, 0.15f, cam)) << "the geometry puts the point in shadow, in view";
+    glm::vec3 open = nearestLitPoint(dark, spot, cam);
+    ASSERT_LT(glm::length(open - dark), 2.0f);
+    LessonRun run = render(std::string(lightFlag(spot)) + " --filter " + filter);
+    LessonRun off = render(std::string(lightFlag(spot)) + " --shadows off");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    ASSERT_EQ(off.exitCode, 0) << off.output;
+    glm::vec2 darkPx = cam.toPixel(dark), openPx = cam.toPixel(open);
+    double shadowed = lumaAround(run.image, darkPx), lit = lumaAround(run.image, openPx);
+    EXPECT_LT(shadowed, 0.6 * lit) << "shadow at " << darkPx.x << "," << darkPx.y << ", lit at " << openPx.x << ","
+                                   << openPx.y;
+    // Full shadow keeps the ambient 0.1 and 0.2 of the light, whatever the filter (the text's 4 x 0.2,
+    // shared out over every filter's samples); no specular reaches the camera from here.
+    float c = floorCosTheta(dark, spot);
+    double expected = (0.1 + 0.2 * c) / (0.1 + c);
+    EXPECT_NEAR(shadowed / lumaAround(off.image, darkPx), expected, 0.03);
+    EXPECT_NEAR(lit / lumaAround(off.image, openPx), 1.0, 0.02) << "open floor is fully lit";
+}
+
+INSTANTIATE_TEST_SUITE_P(Tutorial16, ShadowFilter,
+                         ::testing::Combine(::testing::Values(false, true),
+                                            ::testing::Values("hard", "pcf", "poisson4", "poisson16", "stratified")),
+                         [](const auto& info) {
+                             return std::string(std::get<0>(info.param) ? "Spot" : "Directional") + "_" +
+                                    std::get<1>(info.param);
+                         });
+
+TEST(Tutorial16Shadows, WithoutShadowsTheShadowedAndOpenPointsLookAlike) {
+    Camera cam;
+    for (bool spot : {false, true}) {
+        glm::vec3 dark = pillarShadowPoint(spot), open = nearestLitPoint(dark, spot, cam);
+        LessonRun off = render(std::string(lightFlag(spot)) + " --shadows off");
+        ASSERT_EQ(off.exitCode, 0) << off.output;
+        double a = lumaAround(off.image, cam.toPixel(dark)), b = lumaAround(off.image, cam.toPixel(open));
+        EXPECT_NEAR(a / b, 1.0, 0.05) << (spot ? "spot" : "directional");
+    }
+}
+
+TEST(Tutorial16Shadows, EarlyBailingChangesOnlyShadowEdges) {
+    // Where 4 samples agree the other 12 would too: poisson16 and stratified with --early-bail
+    // may differ from all 16 samples only on the edges, which are a small part of the picture.
+    for (const char* filter : {"poisson16", "stratified"}) {
+        LessonRun all = render(std::string("--filter ") + filter);
+        LessonRun bail = render(std::string("--filter ") + filter + " --early-bail");
+        ASSERT_EQ(all.exitCode, 0) << all.output;
+        ASSERT_EQ(bail.exitCode, 0) << bail.output;
+        ogl::ImageDiff d = ogl::compareImages(all.image, bail.image, 2);
+        EXPECT_LT(d.failing, size_t(W) * H / 50) << filter;
+        if (std::string(filter) == "stratified") {  // 4 samples without the flag, 16 on edges with it
+            EXPECT_GT(d.failing, 0u) << "the flag takes more samples on the edges";
+        }
+    }
+}
+
+namespace {
+
+// The pixels of an open floor square of side 1.5 (lit with a margin by the directional light),
+// the one nearest the middle of the picture.
+std::vector<glm::ivec2> openFloorPatch(const Camera& cam) {
+    glm::vec3 best(0);
+    float bestDistance = 1e9f;
+    const glm::vec2 middle(W / 2.0f, H / 2.0f);
+    for (float x = -6.0f; x <= 6.0f; x += 0.25f)
+        for (float z = -6.0f; z <= 6.0f; z += 0.25f) {
+            glm::vec3 c(x, kFloorY, z);
+            bool open = true;
+            for (float dx = -1.0f; dx <= 1.0f && open; dx += 0.25f)  // the square and 0.25 around it
+                for (float dz = -1.0f; dz <= 1.0f && open; dz += 0.25f)
+                    open = uniformly(c + glm::vec3(dx, 0, dz), false, false, 0.0f, cam);
+            float d = glm::length(cam.toPixel(c) - middle);
+            if (open && d < bestDistance) best = c, bestDistance = d;
+        }
+    std::vector<glm::ivec2> pixels;
+    std::map<std::pair<int, int>, bool> seen;
+    for (float dx = -0.75f; dx <= 0.75f; dx += 0.01f)
+        for (float dz = -0.75f; dz <= 0.75f; dz += 0.01f) {
+            glm::vec2 px = cam.toPixel(best + glm::vec3(dx, 0, dz));
+            std::pair<int, int> key(int(px.x), int(px.y));
+            if (!seen[key]) pixels.push_back({key.first, key.second}), seen[key] = true;
+        }
+    return pixels;
+}
+
+// The fraction of the patch's pixels clearly darker than the same pixel without shadows.
+double darkFraction(const std::string& flags, const std::vector<glm::ivec2>& patch, const ogl::Image& unshadowed) {
+    LessonRun run = render(flags);
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    if (run.exitCode != 0) return -1;
+    size_t dark = 0;
+    for (glm::ivec2 p : patch) dark += luma(run.image.at(p.x, p.y)) < 0.8 * luma(unshadowed.at(p.x, p.y));
+    return double(dark) / double(patch.size());
+}
+
+}  // namespace
+
+TEST(Tutorial16Shadows, SimpleVariantShowsAcneWhichTheBiasAndCullingRemove) {
+    Camera cam;
+    std::vector<glm::ivec2> patch = openFloorPatch(cam);
+    ASSERT_GT(patch.size(), 500u);
+    LessonRun off = render("--shadows off");
+    ASSERT_EQ(off.exitCode, 0) << off.output;
+    // The simple variant's shading is the full one's with visibility 1 when nothing is shadowed.
+    EXPECT_GT(darkFraction("--variant simple", patch, off.image), 0.2) << "the first try: acne";
+    EXPECT_GT(darkFraction("--bias none --cull back", patch, off.image), 0.2) << "no bias, lit faces in the map";
+    EXPECT_LT(darkFraction("--bias slope --cull back", patch, off.image), 0.005) << "the slope-scaled bias cures it";
+    EXPECT_LT(darkFraction("--bias fixed --cull back", patch, off.image), 0.005) << "so does 0.005 on the floor";
+    EXPECT_LT(darkFraction("--bias none --cull front", patch, off.image), 0.005) << "and the map of back faces";
+}
+
+namespace {
+// The names of the passes in each "stats: frame N: a 1/2 ms, b 3/4 ms" line.
+std::vector<std::vector<std::string>> passesPerFrame(const std::string& output) {
+    std::vector<std::vector<std::string>> frames;
+    std::istringstream lines(output);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("stats: frame ", 0) != 0) continue;
+        std::vector<std::string> names;
+        std::istringstream entries(line.substr(line.find(": ", 7) + 2));
+        for (std::string entry; std::getline(entries, entry, ',');) {
+            std::istringstream words(entry);
+            std::string name;
+            words >> name;
+            names.push_back(name);
+        }
+        frames.push_back(names);
+    }
+    return frames;
+}
+}  // namespace
+
+TEST(Tutorial16Shadows, StatsShowTheShadowPassOnlyWhenThereAreShadows) {
+    const std::string base = lessonPath(kLesson) + " --backend egl --size 128x96 --frames 3 --stats";
+    using Names = std::vector<std::string>;
+    LessonRun on = runCommand(base);
+    LessonRun off = runCommand(base + " --shadows off");
+    LessonRun debug = runCommand(base + " --show-shadowmap");
+    for (const LessonRun* r : {&on, &off, &debug}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    auto frames = passesPerFrame(on.output);
+    ASSERT_EQ(frames.size(), 3u) << on.output;
+    for (const Names& f : frames) EXPECT_EQ(f, (Names{"shadow", "scene"}));
+    frames = passesPerFrame(off.output);
+    ASSERT_EQ(frames.size(), 3u) << off.output;
+    for (const Names& f : frames) EXPECT_EQ(f, (Names{"scene"})) << "no depth pass at all";
+    frames = passesPerFrame(debug.output);
+    ASSERT_EQ(frames.size(), 3u) << debug.output;
+    for (const Names& f : frames) EXPECT_EQ(f, (Names{"shadow", "scene", "debug"}));
+}
+
+TEST(Tutorial16Shadows, ConflictingOrMalformedKnobsFailClearly) {
+    LessonRun noMap = runCommand(lessonPath(kLesson) + " --backend egl --shadows off --show-shadowmap");
+    EXPECT_EQ(noMap.exitCode, 1);
+    EXPECT_NE(noMap.output.find("--show-shadowmap needs --shadows on"), std::string::npos) << noMap.output;
+    LessonRun fraction = runCommand(lessonPath(kLesson) + " --backend egl --shadow-size 1000.5");
+    EXPECT_EQ(fraction.exitCode, 1);
+    EXPECT_NE(fraction.output.find("whole number"), std::string::npos) << fraction.output;
+    LessonRun tooBig = runCommand(lessonPath(kLesson) + " --backend egl --shadow-size 8192");
+    EXPECT_EQ(tooBig.exitCode, 2) << tooBig.output;
+}
