@@ -220,9 +220,53 @@ int App::fail(const std::string& message) {
     return 1;
 }
 
+// The lesson's GL objects still alive after its clean-up, as "2 buffers (3, 4), 1 texture (1)".
+static std::string liveGLObjects(const std::vector<unsigned int>& ownFramebuffers,
+                                 const std::vector<unsigned int>& ownRenderbuffers) {
+    glUseProgram(0);  // a deleted program stays alive while it is current
+    struct Kind {
+        const char* name;
+        GLboolean (*alive)(GLuint);
+        const std::vector<unsigned int>* own;
+    };
+    static const std::vector<unsigned int> none;
+    const Kind kinds[] = {
+        {"buffer", [](GLuint n) { return glIsBuffer(n); }, &none},
+        {"texture", [](GLuint n) { return glIsTexture(n); }, &none},
+        {"vertex array", [](GLuint n) { return glIsVertexArray(n); }, &none},
+        {"framebuffer", [](GLuint n) { return glIsFramebuffer(n); }, &ownFramebuffers},
+        {"renderbuffer", [](GLuint n) { return glIsRenderbuffer(n); }, &ownRenderbuffers},
+        {"program", [](GLuint n) { return glIsProgram(n); }, &none},
+        {"shader", [](GLuint n) { return glIsShader(n); }, &none},
+        {"sampler", [](GLuint n) { return glIsSampler(n); }, &none},
+        {"query", [](GLuint n) { return glIsQuery(n); }, &none},
+    };
+    std::string report;
+    for (const Kind& k : kinds) {
+        std::string names;
+        int count = 0;
+        for (GLuint n = 1; n <= 4096; ++n)
+            if (k.alive(n) && std::find(k.own->begin(), k.own->end(), n) == k.own->end()) {
+                names += (count++ ? ", " : "") + std::to_string(n);
+            }
+        if (count)
+            report += (report.empty() ? "" : ", ") + std::to_string(count) + " " + k.name + (count > 1 ? "s" : "") +
+                      " (" + names + ")";
+    }
+    return report;
+}
+
 int App::exitCode() const {
     if (exitCode_ != 0 || !context_) return exitCode_;
     checkGLErrors();  // errors in the lesson's clean-up count too
+    // Every GL object the lesson made must be deleted by the time it returns.
+    std::vector<unsigned int> ownFramebuffers, ownRenderbuffers;
+    context_->ownObjects(ownFramebuffers, ownRenderbuffers);
+    std::string live = liveGLObjects(ownFramebuffers, ownRenderbuffers);
+    if (!live.empty()) {
+        std::fprintf(stderr, "%s: GL objects not deleted at exit: %s\n", name_.c_str(), live.c_str());
+        return 1;
+    }
     if (glErrorCount() > 0) {
         std::fprintf(stderr, "%s: %d GL error(s)\n", name_.c_str(), glErrorCount());
         return 1;

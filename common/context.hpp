@@ -40,6 +40,11 @@ public:
     virtual void* nativeWindow() { return nullptr; }
     virtual std::string description() const = 0;
     virtual int samples() const = 0;
+    // GL objects the context itself owns (the headless framebuffers), not the lesson's.
+    virtual void ownObjects(std::vector<unsigned int>& framebuffers, std::vector<unsigned int>& renderbuffers) const {
+        framebuffers.clear();
+        renderbuffers.clear();
+    }
 };
 
 std::unique_ptr<Context> createContext(const ContextConfig& config, std::string& error);

@@ -51,13 +51,13 @@ public:
     std::unique_ptr<NativeContext> native;
     int w = 0, h = 0, sampleCount = 0;
     GLuint drawFbo = 0, resolveFbo = 0;  // resolveFbo == drawFbo without MSAA
-    GLuint renderbuffers[4] = {0, 0, 0, 0};
+    GLuint renderbuffers_[4] = {0, 0, 0, 0};
 
     ~HeadlessContext() override {
         if (native) {
             if (drawFbo != resolveFbo) glDeleteFramebuffers(1, &resolveFbo);
             glDeleteFramebuffers(1, &drawFbo);
-            glDeleteRenderbuffers(4, renderbuffers);
+            glDeleteRenderbuffers(4, renderbuffers_);
         }
         native.reset();
     }
@@ -70,7 +70,7 @@ public:
                     std::to_string(maxSamples) + " samples";
             return false;
         }
-        glGenRenderbuffers(4, renderbuffers);
+        glGenRenderbuffers(4, renderbuffers_);
         auto make = [&](GLuint colour, GLuint depth, int n, GLuint& fbo) {
             glGenFramebuffers(1, &fbo);
             glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -82,9 +82,9 @@ public:
             glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
             return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
         };
-        bool ok = make(renderbuffers[0], renderbuffers[1], sampleCount, drawFbo);
+        bool ok = make(renderbuffers_[0], renderbuffers_[1], sampleCount, drawFbo);
         resolveFbo = drawFbo;
-        if (ok && sampleCount > 0) ok = make(renderbuffers[2], renderbuffers[3], 0, resolveFbo);
+        if (ok && sampleCount > 0) ok = make(renderbuffers_[2], renderbuffers_[3], 0, resolveFbo);
         glBindRenderbuffer(GL_RENDERBUFFER, 0);
         glBindFramebuffer(GL_FRAMEBUFFER, drawFbo);
         glViewport(0, 0, w, h);
@@ -100,6 +100,10 @@ public:
     bool keyPressedOnce(int) override { return false; }
     std::string description() const override { return native->description; }
     int samples() const override { return sampleCount; }
+    void ownObjects(std::vector<unsigned int>& framebuffers, std::vector<unsigned int>& renderbuffers) const override {
+        framebuffers = {drawFbo, resolveFbo};
+        renderbuffers.assign(renderbuffers_, renderbuffers_ + 4);
+    }
 
     void present() override {
         if (sampleCount > 0) resolve();

@@ -168,3 +168,27 @@ TEST(App, EndOfFrameWorkRunsEveryFrameUntilRemoved) {
         if (app.frameIndex() == 2) app.removeEndOfFrame(id);
     EXPECT_EQ(runs, 2);  // the ends of frames 0 and 1
 }
+
+TEST(App, ObjectsLeftAliveAtExitFailTheExitStatus) {
+    Argv a({"app_test", "--backend", "egl", "--software", "--size", "8x8"});
+    ogl::App app(a.argc(), a.argv(), "test");
+    ASSERT_TRUE(app.ok());
+    GLuint kept, deleted;
+    glGenBuffers(1, &kept);
+    glBindBuffer(GL_ARRAY_BUFFER, kept);
+    glGenBuffers(1, &deleted);
+    glBindBuffer(GL_ARRAY_BUFFER, deleted);
+    glDeleteBuffers(1, &deleted);
+    while (app.frame()) {
+    }
+    ::testing::internal::CaptureStderr();
+    int code = app.exitCode();
+    std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(code, 1);
+    EXPECT_NE(err.find("GL objects not deleted at exit: 1 buffer (" + std::to_string(kept) + ")"), std::string::npos) << err;
+    glDeleteBuffers(1, &kept);
+    ::testing::internal::CaptureStderr();
+    code = app.exitCode();
+    err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(code, 0) << err;
+}
