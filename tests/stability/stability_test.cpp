@@ -8,9 +8,13 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "common/billboard.hpp"
 #include "common/controls.hpp"
+#include "common/particles.hpp"
+#include "common/shadowbias.hpp"
 #include "common/quaternion_utils.hpp"
 #include "common/tangentspace.hpp"
 #include "common/vboindexer.hpp"
@@ -226,4 +230,80 @@ TEST(Stability, IndexerMergesSignedZerosAndNaNs) {
     indexVBO(v, uv, n, idx, ov, ouv, on);
     EXPECT_EQ(ov.size(), 3u);
     EXPECT_EQ(idx, (std::vector<unsigned int>{0, 0, 1, 1, 1, 2}));
+}
+
+// The slope-scaled shadow bias for every cosθ in [0, 1] (and past it): finite, within
+// [0, maxBias], never increasing with cosθ. The text's 0.005·tan(acos(cosθ)) is infinite at 0.
+TEST(Stability, SlopeScaledBiasIsFiniteAndClamped) {
+    float previous = ogl::slopeScaledBias(0.0f);
+    EXPECT_EQ(previous, 0.01f);
+    // The text's formula at cosθ = 0: acos(0) rounds just past π/2 in float, so tan is about
+    // -2e7 and the text's clamp(bias, 0, 0.01) gives NO bias exactly where it is needed most.
+    float text = 0.005f * std::tan(std::acos(0.0f));
+    EXPECT_GT(std::fabs(text), 1e4f);
+    EXPECT_EQ(glm::clamp(text, 0.0f, 0.01f), 0.0f);
+    for (int i = 0; i <= 1000000; ++i) {
+        float c = float(i) / 1000000.0f;
+        float b = ogl::slopeScaledBias(c);
+        ASSERT_TRUE(std::isfinite(b)) << c;
+        ASSERT_GE(b, 0.0f);
+        ASSERT_LE(b, 0.01f);
+        ASSERT_LE(b, previous) << c;
+        previous = b;
+    }
+    for (float c : {-1.0f, 2.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min()})
+        EXPECT_TRUE(std::isfinite(ogl::slopeScaledBias(c)) && ogl::slopeScaledBias(c) <= 0.01f) << c;
+}
+
+// Particles for time steps of 0, 1e-6, 1/60, 0.5, 1 and 10 s, repeated with a full container:
+// every particle stays finite and the container consistent (live + free = max).
+TEST(Stability, ParticlesStayFiniteForAnyTimeStep) {
+    for (double dt : {0.0, 1e-6, 1.0 / 60.0, 0.5, 1.0, 10.0}) {
+        ogl::ParticleSettings settings;
+        settings.maxParticles = 2000;
+        settings.rate = 50000;  // fills the container
+        ogl::ParticleSystem system(settings);
+        for (int frame = 0; frame < 200; ++frame) {
+            system.simulate(dt, glm::vec3(0, 0, 5));
+            system.sort(ogl::ParticleSort::Fast);
+            system.fillBuffers();
+        }
+        std::string why;
+        EXPECT_TRUE(system.consistent(&why)) << dt << ": " << why;
+        EXPECT_EQ(system.ParticlesCount() + system.freeCount(), settings.maxParticles);
+        for (int i = 0; i < system.ParticlesCount(); ++i) {
+            const ogl::Particle& p = system.container()[size_t(i)];
+            ASSERT_TRUE(finite(p.pos) && finite(p.speed)) << "dt " << dt;
+        }
+        const float* xyzs = system.g_particule_position_size_data();
+        for (int i = 0; i < 4 * system.ParticlesCount(); ++i) ASSERT_TRUE(std::isfinite(xyzs[i])) << "dt " << dt;
+        if (dt == 0.0) {
+            EXPECT_EQ(system.ParticlesCount(), 0);  // nothing is due in no time
+        }
+    }
+}
+
+// Points behind the camera (w <= 0) give no screen position; in front, the right one. The text
+// divides first and tests z < 0, which passes a point behind the camera (its z/w is > 1).
+TEST(Stability, BillboardsBehindTheCameraAreRejectedBeforeTheDivide) {
+    glm::mat4 vp = glm::perspective(glm::radians(45.0f), 4.0f / 3.0f, 0.1f, 100.0f) *
+                   glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+    struct Case {
+        glm::vec3 p;
+        bool visible;
+    };
+    const Case cases[] = {{{0, 0, 0}, true},    {{1, 1, 0}, true},      {{0, 0, 5}, false},
+                          {{0, 0, 5.05f}, false}, {{0, 0, 10}, false},   {{3, -2, 50}, false},
+                          {{0, 0, 4.95f}, true},  {{0, 0, 1e30f}, false}};
+    for (const Case& c : cases) {
+        glm::vec2 ndc(0);
+        bool ok = ogl::billboardScreenPosition(vp, c.p, ndc);
+        EXPECT_EQ(ok, c.visible) << c.p.z;
+        if (ok) {
+            EXPECT_TRUE(std::isfinite(ndc.x) && std::isfinite(ndc.y));
+        }
+    }
+    glm::vec4 behind = vp * glm::vec4(0, 0, 10, 1);
+    EXPECT_LE(behind.w, 0.0f);
+    EXPECT_FALSE(behind.z / behind.w < 0.0f) << "the text's z < 0 test would draw this point";
 }
