@@ -4,6 +4,9 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -29,6 +32,13 @@ std::string eglErrorName() {
     return buf;
 }
 
+int pinDriver(struct dl_phdr_info* info, size_t, void*) {
+    const char* name = info->dlpi_name;
+    if (name && (std::strstr(name, "_dri.so") || std::strstr(name, "libgallium")))
+        dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+    return 0;
+}
+
 struct EglContext : NativeContext {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
@@ -38,6 +48,7 @@ struct EglContext : NativeContext {
         eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
         if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
+        pinMesaDrivers();
         eglTerminate(display);
         eglReleaseThread();
     }
@@ -92,6 +103,8 @@ bool makeCurrentOn(EglContext& c, EGLDisplay display, std::string& error) {
 }
 
 }  // namespace
+
+void pinMesaDrivers() { dl_iterate_phdr(pinDriver, nullptr); }
 
 std::unique_ptr<NativeContext> makeEglContext(const ContextConfig& config, std::string& error) {
     // Mesa otherwise may pick a DRM driver; --software pins llvmpipe.

@@ -21,6 +21,11 @@ std::unique_ptr<NativeContext> makeOSMesaContext(const ContextConfig& config, st
 // Checks that glClear and friends reach OSMesa, not libGL (see context_osmesa.cpp).
 bool osmesaOwnsCoreFunctions(std::string& error);
 
+// Mesa unloads its driver at eglTerminate / XCloseDisplay, leaving allocations LeakSanitizer
+// then pins on no module (so no suppression can name them). Keeping the driver loaded until
+// exit costs nothing; call before tearing a context down.
+void pinMesaDrivers();
+
 std::unique_ptr<Context> createWindowContext(const ContextConfig& config, std::string& error);
 std::unique_ptr<Context> createHeadlessContext(const ContextConfig& config, std::string& error);
 

@@ -23,6 +23,7 @@ public:
 
     ~WindowContext() override {
         if (window) glfwDestroyWindow(window);
+        pinMesaDrivers();
         glfwTerminate();
     }
     unsigned int screenFramebuffer() const override { return 0; }

@@ -268,8 +268,9 @@ bool loadOBJ(const char* path, std::vector<glm::vec3>& out_vertices, std::vector
     }
     std::string found = ogl::findResourceOrComplain(path);
     if (found.empty()) return false;
-    std::string text, error;
-    if (!ogl::readFile(found, text, error) || !ogl::parseOBJ(text, found, out_vertices, out_uvs, out_normals, error)) {
+    ogl::MappedFile file;
+    std::string error;
+    if (!file.open(found, error) || !ogl::parseOBJ(file.view(), found, out_vertices, out_uvs, out_normals, error)) {
         std::fprintf(stderr, "%s\n", error.c_str());
         return false;
     }

@@ -2,6 +2,7 @@
 // lesson's source folder (OGL_TUTORIALS_SOURCE overrides where that folder is, for a moved tree).
 #pragma once
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ogl {
@@ -22,6 +23,22 @@ std::string findResourceOrComplain(const std::string& name);
 
 // Reads a whole file; false with a one-line reason in `error` on failure.
 bool readFile(const std::string& path, std::string& out, std::string& error);
+
+// A whole file mapped read-only (no copy: a 50 MB OBJ is parsed straight from the page cache).
+class MappedFile {
+public:
+    MappedFile() = default;
+    ~MappedFile();
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    // False with a one-line reason naming the file.
+    bool open(const std::string& path, std::string& error);
+    std::string_view view() const { return {static_cast<const char*>(data_), size_}; }
+
+private:
+    void* data_ = nullptr;
+    size_t size_ = 0;
+};
 
 std::string executableDir();
 
