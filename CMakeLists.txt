@@ -13,6 +13,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(OGL_BUILD_TESTS "Build the tests" ON)
+option(OGL_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 # Dependencies: all from Debian's packages (scripts/install-deps.sh).
 set(OpenGL_GL_PREFERENCE GLVND)

@@ -1,6 +1,7 @@
 #include "shader.hpp"
 
 #include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <sstream>
 #include <vector>
@@ -23,7 +24,9 @@ static long lineNumberIn(const std::string& s, size_t& rest) {
         char open = s[p++];
         size_t numStart = p;
         if (!digits(p)) return -1;
-        long line = std::stol(s.substr(numStart, p - numStart));
+        long line = 0;  // from_chars, not stol: a log line with a 30-digit number must not throw (fuzz find)
+        auto [end, ec] = std::from_chars(s.data() + numStart, s.data() + p, line);
+        if (ec != std::errc() || end != s.data() + p) return -1;
         if (open == '(' && p < s.size() && s[p] == ')') ++p;  // NVIDIA "0(12)"
         if (open == ':' && p < s.size() && s[p] == '(') {     // Mesa "0:12(5)"
             while (p < s.size() && s[p] != ')') ++p;

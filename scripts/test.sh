@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Second command of the README: builds and runs every test (unit, render on egl and osmesa,
-# first-principles checks, the window test under Xvfb).
+# Second command of the README: builds and runs every test.
+#  1. the default build: unit, render (egl + osmesa goldens), first-principles, stability, window;
+#  2. the asan preset (clang, AddressSanitizer + UndefinedBehaviorSanitizer + LeakSanitizer): the
+#     same suite again, plus the libFuzzer targets for a fixed number of inputs each.
+# Extra arguments go to both ctest runs (e.g. -R tutorial16).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-echo "test: configuring and building (build/)"
-cmake --preset default >/dev/null
-cmake --build --preset default -j"$(nproc)"
-echo "test: running ctest"
-ctest --preset default "$@"
+for preset in default asan; do
+  echo "test: configuring and building the $preset preset (build dir: $( [ $preset = default ] && echo build || echo build-asan ))"
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset" -j"$(nproc)"
+  echo "test: running ctest --preset $preset"
+  ctest --preset "$preset" "$@"
+done

@@ -96,3 +96,9 @@ TEST(ShaderLog, MesaNvidiaAndAmdLinesGetTheFileAndLine) {
               "f.glsl:3: 'x' : undeclared identifier\n"
               "f.glsl: some other line\n");
 }
+
+TEST(ShaderLog, AHugeLineNumberIsNotALineNumber) {
+    // Found by fuzz_shader: std::stol threw on a 30-digit "line" (tests/fuzz/regressions/shader).
+    std::string out = ogl::annotateShaderLog("f.glsl", "0:123456789012345678901234567890(1): error: x\n");
+    EXPECT_EQ(out, "f.glsl: 0:123456789012345678901234567890(1): error: x\n");
+}

@@ -1,0 +1,18 @@
+// libFuzzer target: the BMP parser (the part of loadBMP_custom before GL).
+#include <cstdlib>
+
+#include "common/texture.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    ogl::Pixels pixels;
+    std::string error;
+    if (ogl::decodeBMP(data, size, pixels, error)) {
+        // A success must describe exactly the bytes it returns.
+        if (pixels.width < 1 || pixels.height < 1 || (pixels.channels != 3 && pixels.channels != 4) ||
+            pixels.data.size() != size_t(pixels.width) * size_t(pixels.height) * size_t(pixels.channels))
+            std::abort();
+    } else if (error.empty() || !pixels.data.empty()) {
+        std::abort();  // a failure says why and returns nothing
+    }
+    return 0;
+}
