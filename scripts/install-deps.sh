@@ -3,12 +3,13 @@
 set -euo pipefail
 
 packages=(
-  cmake make g++ clang pkg-config
+  cmake make g++ clang libclang-rt-14-dev pkg-config
   libglfw3-dev libglew-dev libglm-dev
   libegl-dev libgl1-mesa-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev
   libstb-dev libtinyobjloader-dev fonts-dejavu-core
   libgtest-dev googletest libbenchmark-dev
   xvfb xauth
+  python3-matplotlib
 )
 
 missing=()
