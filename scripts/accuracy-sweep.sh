@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# What accuracy costs in time: every setting of each quality knob rendered, compared with a
+# reference (tools/imgdiff: PSNR, failing pixels) and timed (--benchmark), written to
+# out/accuracy/sweep.csv, sweep.md and sweep.png (README "What accuracy costs"). The knobs:
+#   shadow     lesson 16 shadow-map size 256..4096 x filter        (ref: 4096 poisson16)
+#   msaa       lessons 4 and 16, --msaa 0/2/4                      (ref: 4x SSAA of msaa 4)
+#   texfilter  lesson 5 --filter nearest..anisotropic              (ref: 4x SSAA anisotropic)
+#   particles  lesson 18 --sort std/fast/none at 1k/10k/100k live  (ref: std, same count)
+#   lightmap   lightmapbaker --samples 4..256, seen by lesson 15   (ref: 256 samples)
+# usage: scripts/accuracy-sweep.sh [--only shadow,msaa,...] [--size WxH] [...]  (--help: all options)
+#        BUILD_DIR=build-x scripts/accuracy-sweep.sh   (another, already built, build folder)
+# About 5 minutes on llvmpipe with 2 cores. Needs python3-matplotlib (scripts/install-deps.sh).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${BUILD_DIR:-build}
+# Debian's python3 first: python3-matplotlib is installed for it, not for a pyenv/venv python3.
+py=python3
+[ -x /usr/bin/python3 ] && py=/usr/bin/python3
+"$py" -c 'import matplotlib' 2>/dev/null || { echo "accuracy-sweep: $py has no matplotlib: scripts/install-deps.sh" >&2; exit 1; }
+export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
+echo "accuracy-sweep: the lessons of $build/, results in out/accuracy/ (or --out DIR)"
+exec "$py" tools/sweep.py --build "$build" --out out/accuracy "$@"
