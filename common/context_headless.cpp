@@ -83,6 +83,12 @@ public:
             return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
         };
         bool ok = make(renderbuffers_[0], renderbuffers_[1], sampleCount, drawFbo);
+        if (ok && sampleCount > 0) {  // the driver may round up (llvmpipe makes 2 samples 4): report what it made
+            GLint actual = sampleCount;
+            glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[0]);
+            glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &actual);
+            sampleCount = actual;
+        }
         resolveFbo = drawFbo;
         if (ok && sampleCount > 0) ok = make(renderbuffers_[2], renderbuffers_[3], 0, resolveFbo);
         glBindRenderbuffer(GL_RENDERBUFFER, 0);

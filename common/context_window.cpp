@@ -89,6 +89,9 @@ std::unique_ptr<Context> createWindowContext(const ContextConfig& config, std::s
     // The text's glfwEnable(GLFW_STICKY_KEYS): a press between two polls is not lost.
     glfwSetInputMode(c->window, GLFW_STICKY_KEYS, GLFW_TRUE);
     if (!loadGL(false, config.gpu, error)) return nullptr;
+    GLint actual = 0;  // what the window really got, which may differ from the hint
+    glGetIntegerv(GL_SAMPLES, &actual);
+    c->samples_ = actual;
     return c;
 }
 
