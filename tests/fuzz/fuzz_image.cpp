@@ -1,4 +1,5 @@
-// libFuzzer target: the BMP parser (the part of loadBMP_custom before GL).
+// libFuzzer target: the BMP or TGA parser (the part of the loaders before GL). Built twice,
+// with OGL_FUZZ_DECODER = ogl::decodeBMP or ogl::decodeTGA, which share one contract.
 #include <cstdlib>
 
 #include "common/texture.hpp"
@@ -6,7 +7,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     ogl::Pixels pixels;
     std::string error;
-    if (ogl::decodeBMP(data, size, pixels, error)) {
+    if (OGL_FUZZ_DECODER(data, size, pixels, error)) {
         // A success must describe exactly the bytes it returns.
         if (pixels.width < 1 || pixels.height < 1 || (pixels.channels != 3 && pixels.channels != 4) ||
             pixels.data.size() != size_t(pixels.width) * size_t(pixels.height) * size_t(pixels.channels))
