@@ -19,7 +19,8 @@ namespace ogl {
 // The parser behind loadOBJ, on text in memory (no file I/O). `name` starts each error message
 // (`name:line: reason`, in `error`). What it reads:
 // - `v x y z [w]`, `vt u [v [w]]` (v defaults to 0), `vn x y z`; numbers past those are checked
-//   and ignored (w, vertex colours). Numbers are read with std::from_chars, so the locale never
+//   and ignored (w, vertex colours). Numbers are read as std::from_chars reads them (short
+//   decimals through an exact shortcut that gives the same floats), so the locale never
 //   matters; a leading '+' is allowed. NaN, infinity and numbers too large for a float are
 //   errors; numbers too small for a float read as zero (or a denormal).
 // - `f` with 3 or more corners in any of the forms v, v/vt, v//vn, v/vt/vn (forms may be mixed,

@@ -2,9 +2,7 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <map>
-#include <unordered_map>
 
 namespace {
 
@@ -14,36 +12,99 @@ T at(const std::vector<T>& in, size_t i) {
     return i < in.size() ? in[i] : T(0);
 }
 
-// The bits that the equality rule compares: -0 becomes +0, every NaN the one quiet NaN.
+// The bits that the equality rule compares: -0 becomes +0, every NaN the one quiet NaN
+// (std::numeric_limits' 0x7FC00000). Integer selects on the bits: measured faster than float
+// compares here.
 uint32_t canonicalBits(float f) {
-    if (f == 0.0f) f = 0.0f;
-    else if (std::isnan(f)) f = std::numeric_limits<float>::quiet_NaN();
     uint32_t bits;
     std::memcpy(&bits, &f, sizeof bits);
-    return bits;
+    const uint32_t magnitude = bits & 0x7FFFFFFFu;
+    bits = magnitude == 0 ? 0u : bits;
+    return magnitude > 0x7F800000u ? 0x7FC00000u : bits;
 }
 
 struct Key {
-    uint32_t w[8];  // position xyz, uv, normal xyz
-    bool operator==(const Key& o) const { return std::memcmp(w, o.w, sizeof w) == 0; }
+    uint64_t w[4];  // position xyz, uv, normal xyz: 8 canonical words, two to a 64-bit word
 };
 
 Key keyOf(const glm::vec3& p, const glm::vec2& uv, const glm::vec3& n) {
-    return Key{{canonicalBits(p.x), canonicalBits(p.y), canonicalBits(p.z), canonicalBits(uv.x),
-                canonicalBits(uv.y), canonicalBits(n.x), canonicalBits(n.y), canonicalBits(n.z)}};
+    auto pair = [](float lo, float hi) { return uint64_t(canonicalBits(lo)) | uint64_t(canonicalBits(hi)) << 32; };
+    return Key{{pair(p.x, p.y), pair(p.z, uv.x), pair(uv.y, n.x), pair(n.y, n.z)}};
 }
 
-// Multiply-xorshift over the 8 words: every bit of every word reaches the high and low bits,
-// so meshes on a regular grid (few distinct low bits) still spread over the buckets.
-struct KeyHash {
-    size_t operator()(const Key& k) const {
-        uint64_t h = 0x243F6A8885A308D3ull;
-        for (uint32_t w : k.w) {
-            h = (h ^ w) * 0x9E3779B97F4A7C15ull;
-            h ^= h >> 29;
-        }
-        return size_t(h);
+bool sameKey(const Key& a, const Key& b) {
+    return ((a.w[0] ^ b.w[0]) | (a.w[1] ^ b.w[1]) | (a.w[2] ^ b.w[2]) | (a.w[3] ^ b.w[3])) == 0;
+}
+
+// Each word times its own odd constant (four independent multiplications, not a chain),
+// folded, then a multiply-xorshift finaliser: every bit of every word reaches the high and low
+// bits, so meshes on a regular grid (few distinct low bits) still spread over the slots.
+uint64_t hashOf(const Key& k) {
+    uint64_t h = (k.w[0] * 0x9E3779B97F4A7C15ull) ^ (k.w[1] * 0xC2B2AE3D27D4EB4Full) ^
+                 (k.w[2] * 0x165667B19E3779F9ull) ^ (k.w[3] * 0xD6E8FEB86659FD93ull);
+    h ^= h >> 32;
+    h *= 0x9E3779B97F4A7C15ull;
+    return h ^ (h >> 29);
+}
+
+// Bitwise equality of what a vertex holds with a corner's values: the common way two corners
+// are the same vertex, checked before building the canonical key.
+bool sameBits(const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(const glm::vec2& a, const glm::vec2& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// An open-addressing (linear probing) table from a key to a vertex index. A slot holds the
+// vertex index + 1 (0: empty) in its low half and the top 32 bits of the key's hash in its
+// high half, so that most slots of other keys are passed over without reading any vertex.
+// Sized from the corner count and kept at most half full.
+class VertexTable {
+public:
+    explicit VertexTable(size_t corners) {
+        size_t capacity = 16;
+        while (capacity < corners / 2) capacity *= 2;
+        slots_.assign(capacity, 0);
+        mask_ = capacity - 1;
     }
+
+    // The slot for `hash` that holds a vertex for which same(index) is true, or the empty slot
+    // where it would go.
+    template <typename Same>
+    uint64_t* find(uint64_t hash, Same same) {
+        const uint64_t tag = hash & 0xFFFFFFFF00000000ull;
+        for (size_t i = size_t(hash) & mask_;; i = (i + 1) & mask_) {
+            uint64_t& slot = slots_[i];
+            if (slot == 0 || ((slot & 0xFFFFFFFF00000000ull) == tag && same(uint32_t(slot) - 1))) return &slot;
+        }
+    }
+
+    // Starts loading the slot where find(hash) begins: for a big mesh the table is larger than
+    // the caches, so each lookup is a cache miss; this lets those of later corners overlap.
+    void prefetch(uint64_t hash) const { __builtin_prefetch(&slots_[size_t(hash) & mask_]); }
+
+    static bool empty(const uint64_t* slot) { return *slot == 0; }
+    static unsigned int index(const uint64_t* slot) { return uint32_t(*slot) - 1; }
+
+    // Fills the empty `slot` with `index`; grows the table (re-placing every vertex, whose
+    // hash rehash(i) gives) once it is half full.
+    template <typename Rehash>
+    void insert(uint64_t* slot, uint64_t hash, unsigned int index, Rehash rehash) {
+        *slot = (hash & 0xFFFFFFFF00000000ull) | (uint64_t(index) + 1);
+        if (++count_ * 2 <= slots_.size()) return;
+        std::vector<uint64_t> old;
+        old.swap(slots_);
+        slots_.assign(old.size() * 2, 0);
+        mask_ = slots_.size() - 1;
+        for (uint64_t s : old) {
+            if (s == 0) continue;
+            size_t i = size_t(rehash(uint32_t(s) - 1)) & mask_;
+            while (slots_[i] != 0) i = (i + 1) & mask_;
+            slots_[i] = s;
+        }
+    }
+
+private:
+    std::vector<uint64_t> slots_;
+    size_t mask_ = 0;
+    size_t count_ = 0;
 };
 
 // The shared loop: calls added(i) when corner i makes a new vertex, merged(i, index) otherwise.
@@ -52,26 +113,47 @@ void indexCorners(const std::vector<glm::vec3>& in_vertices, const std::vector<g
                   const std::vector<glm::vec3>& in_normals, std::vector<unsigned int>& out_indices,
                   std::vector<glm::vec3>& out_vertices, std::vector<glm::vec2>& out_uvs,
                   std::vector<glm::vec3>& out_normals, Added added, Merged merged) {
-    out_indices.clear();
     out_vertices.clear();
     out_uvs.clear();
     out_normals.clear();
-    out_indices.reserve(in_vertices.size());
-    std::unordered_map<Key, unsigned int, KeyHash> known;
-    known.reserve(in_vertices.size());
-    for (size_t i = 0; i < in_vertices.size(); ++i) {
-        glm::vec3 p = in_vertices[i], n = at(in_normals, i);
-        glm::vec2 uv = at(in_uvs, i);
-        auto [it, isNew] = known.try_emplace(keyOf(p, uv, n), unsigned(out_vertices.size()));
-        if (isNew) {
+    const size_t n = in_vertices.size();  // after the clears, should an input be an output too
+    out_indices.resize(n);
+    VertexTable table(n);
+    auto rehash = [&](unsigned int v) { return hashOf(keyOf(out_vertices[v], out_uvs[v], out_normals[v])); };
+    // Keys and hashes are made kAhead corners early, so that their slots can be prefetched.
+    constexpr size_t kAhead = 16;
+    Key keys[kAhead];
+    uint64_t hashes[kAhead];
+    auto prepare = [&](size_t i) {
+        const size_t r = i % kAhead;
+        keys[r] = keyOf(in_vertices[i], at(in_uvs, i), at(in_normals, i));
+        hashes[r] = hashOf(keys[r]);
+        table.prefetch(hashes[r]);
+    };
+    for (size_t i = 0; i < kAhead && i < n; ++i) prepare(i);
+    for (size_t i = 0; i < n; ++i) {
+        const glm::vec3 p = in_vertices[i], nrm = at(in_normals, i);
+        const glm::vec2 uv = at(in_uvs, i);
+        const Key key = keys[i % kAhead];
+        const uint64_t hash = hashes[i % kAhead];
+        if (i + kAhead < n) prepare(i + kAhead);
+        uint64_t* slot = table.find(hash, [&](unsigned int v) {
+            if (sameBits(out_vertices[v], p) && sameBits(out_uvs[v], uv) && sameBits(out_normals[v], nrm)) return true;
+            return sameKey(keyOf(out_vertices[v], out_uvs[v], out_normals[v]), key);  // -0 vs +0, NaN payloads
+        });
+        unsigned int index;
+        if (VertexTable::empty(slot)) {
+            index = unsigned(out_vertices.size());
             out_vertices.push_back(p);
             out_uvs.push_back(uv);
-            out_normals.push_back(n);
+            out_normals.push_back(nrm);
+            table.insert(slot, hash, index, rehash);
             added(i);
         } else {
-            merged(i, it->second);
+            index = VertexTable::index(slot);
+            merged(i, index);
         }
-        out_indices.push_back(it->second);
+        out_indices[i] = index;
     }
 }
 

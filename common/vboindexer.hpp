@@ -13,7 +13,7 @@
 // No tolerance: the original's slow version merges within 0.01 per component, which is not
 // transitive and cannot be hashed. Exact equality is what loadOBJ produces for a shared corner.
 // A new vertex keeps the values of the first corner that made it.
-// Linear time: one hash-map lookup per corner.
+// Linear time: one lookup per corner in an open-addressing table sized from the corner count.
 // The in_uvs / in_normals (and tangents / bitangents) should be as long as in_vertices;
 // missing entries read as zero. The out_ vectors are cleared first.
 

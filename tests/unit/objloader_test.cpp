@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <unistd.h>
 
@@ -220,6 +222,63 @@ TEST(ObjLoader, ReadsEveryNumberNotation) {
     EXPECT_EQ(m.v[2].x, 0.0f);  // too small for a float: zero, not an error
     EXPECT_TRUE(std::signbit(m.v[2].y));
     EXPECT_GT(m.v[2].z, 0.0f);  // a denormal
+}
+
+// parseOBJ reads short decimals ("-0.123456", up to 9 digits) without from_chars; the floats
+// must be the ones from_chars gives, bit for bit, including at the edges of that shortcut
+// (2^24 as digits, 9 and 10 digits, a point at either end, signed zeros).
+TEST(ObjLoader, ShortDecimalsReadExactlyAsFromChars) {
+    std::vector<std::string> words = {"16777216", "16777217", "1677721.6", "1677721.7", "0.16777217", "999999999",
+                                      "9999999999", "99999.9999", "0.000000001", "0.0000000001", "-0.000000",
+                                      "+0.5", "-.5", "5.", "-5.", "000000007", "0000000007", "1.000000001"};
+    std::mt19937 rng(11);
+    for (int i = 0; i < 20000; ++i) {
+        std::string w = rng() % 2 ? "-" : "";
+        const int digits = 1 + int(rng() % 10), point = int(rng() % unsigned(digits + 1));
+        for (int d = 0; d < digits; ++d) {
+            if (d == point) w += '.';
+            w += char('0' + rng() % 10);
+        }
+        words.push_back(w);
+    }
+    for (const std::string& w : words) {
+        const char* b = w.data() + (w[0] == '+');
+        float expected = 0;
+        ASSERT_EQ(std::from_chars(b, w.data() + w.size(), expected).ec, std::errc()) << w;
+        Mesh one = parseOk("v " + w + " 0 0\nf 1 1 1\n");
+        uint32_t got, want;
+        std::memcpy(&got, &one.v[0].x, 4);
+        std::memcpy(&want, &expected, 4);
+        EXPECT_EQ(got, want) << w;
+    }
+}
+
+// The arrays are reserved from a count of the lines that start with "v ", "vt", "vn" and "f ";
+// lines that start with spaces and polygons are not counted, and must still all be read.
+TEST(ObjLoader, LinesTheReservationDoesNotCountAreStillRead) {
+    std::string text;
+    for (int i = 0; i < 200; ++i) text += "  v " + std::to_string(i) + " 0 0\n\tvt 0.5 0.5\n";
+    for (int i = 0; i + 3 < 200; i += 4)
+        text += " f " + std::to_string(i + 1) + "/1 " + std::to_string(i + 2) + "/2 " + std::to_string(i + 3) + "/3 " +
+                std::to_string(i + 4) + "/4\nf " + std::to_string(i + 1) + " " + std::to_string(i + 2) + " " +
+                std::to_string(i + 3) + " " + std::to_string(i + 4) + " " + std::to_string(i + 1) + "\n";
+    Mesh m = parseOk(text);
+    ASSERT_EQ(m.v.size(), 50u * (6 + 9));
+    EXPECT_EQ(m.v[6 + 9 + 1].x, 5.0f);  // second quad's second corner: vertex 6
+    EXPECT_EQ(m.v.back().x, 196.0f);    // the last pentagon's last triangle ends at its first corner
+}
+
+// Indices are read inline when they are up to 9 digits; longer ones, leading zeros and '+'
+// go through from_chars and must read the same.
+TEST(ObjLoader, IndicesOfEveryLengthAndSignReadAlike) {
+    Mesh m = parseOk(std::string(kTriangle) + "f +1/+1/+1 0000000002/00000000002/2 -1/-1/-1\n");
+    ASSERT_EQ(m.v.size(), 3u);
+    EXPECT_EQ(m.v[0], glm::vec3(0, 0, 0));
+    EXPECT_EQ(m.v[1], glm::vec3(1, 0, 0));
+    EXPECT_EQ(m.v[2], glm::vec3(0, 1, 0));
+    EXPECT_EQ(m.uv[1], glm::vec2(0.75f, 0.5f));
+    EXPECT_TRUE(contains(parseError(std::string(kTriangle) + "f 1 2 2147483648\n", 9), "out of range"));
+    EXPECT_TRUE(contains(parseError(std::string(kTriangle) + "f 1 2 1234567890\n", 9), "past the end"));
 }
 
 TEST(ObjLoader, MissingUvsAreZero) {

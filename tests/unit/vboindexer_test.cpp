@@ -207,6 +207,24 @@ TEST(VboIndexer, NanInputTerminatesAndMergesNanWithNan) {
     EXPECT_EQ(indexed(many).v.size(), 100u);
 }
 
+// The table starts sized from the corner count and grows when many corners are new vertices;
+// -0 and other NaN payloads of early vertices must still find them after it has grown.
+TEST(VboIndexer, SignedZerosAndNanPayloadsStillMergeAfterTheTableGrows) {
+    float otherNan;
+    uint32_t bits = 0xFF812345u;
+    std::memcpy(&otherNan, &bits, sizeof bits);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    Corners c;
+    c.add({0.0f, 1, 2}, {nan, 0}, {0, 0, 1});
+    for (int i = 0; i < 5000; ++i) c.add({float(i + 1), 0, 0}, {0, float(i)}, {0, 1, 0});  // all new: grows
+    c.add({-0.0f, 1, 2}, {otherNan, -0.0f}, {-0.0f, 0, 1});
+    c.add({2500.0f, 0, 0}, {0, 2499.0f}, {-0.0f, 1, -0.0f});
+    Indexed out = indexed(c);
+    ASSERT_EQ(out.v.size(), 5001u);
+    EXPECT_EQ(out.indices[5001], 0u);
+    EXPECT_EQ(out.indices[5002], 2500u);
+}
+
 TEST(VboIndexer, ShorterAttributeVectorsReadAsZero) {
     Corners c = cube(false);
     std::vector<glm::vec2> noUvs;
