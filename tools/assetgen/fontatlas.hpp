@@ -8,8 +8,9 @@ namespace assetgen {
 // c % 16 and row c / 16 counted from the TOP (the text's UVs use 1 - row/16). Glyphs are white
 // with their coverage in alpha; everything else is transparent white, so filtering never darkens
 // the edges. Control codes (0-31, 127-159) and code points the font lacks stay blank. Each glyph
-// is centred on its advance in its cell and clipped to it, with a transparent border of at least
-// one pixel, so neighbours never bleed into each other through filtering or the mip chain.
+// is stretched sideways to fill its cell (the text advances one cell a character) and kept inside
+// it with a transparent border of at least one pixel, so neighbours never bleed into each other
+// through filtering or the mip chain.
 Canvas makeFontAtlas(const Font& font, int size);
 
 }  // namespace assetgen

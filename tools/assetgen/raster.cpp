@@ -151,8 +151,8 @@ std::unique_ptr<Font> Font::load(const std::string& path, std::string& error) {
 
 Font::~Font() = default;
 
-float Font::textWidth(const std::string& text, float pixelHeight) const {
-    float scale = stbtt_ScaleForPixelHeight(&impl_->info, pixelHeight);
+float Font::textWidth(const std::string& text, float pixelHeight, float stretchX) const {
+    float scale = stbtt_ScaleForPixelHeight(&impl_->info, pixelHeight) * stretchX;
     float w = 0;
     int prev = 0;
     for (unsigned char ch : text) {
@@ -167,9 +167,9 @@ float Font::textWidth(const std::string& text, float pixelHeight) const {
 }
 
 void Font::draw(Canvas& canvas, const std::string& text, float x, float baseline, float pixelHeight,
-                Color c) const {
+                Color c, float stretchX) const {
     const stbtt_fontinfo* info = &impl_->info;
-    float scale = stbtt_ScaleForPixelHeight(info, pixelHeight);
+    float scaleY = stbtt_ScaleForPixelHeight(info, pixelHeight), scale = scaleY * stretchX;
     int y = int(std::floor(baseline));
     float shiftY = baseline - float(y);
     int prev = 0;
@@ -180,11 +180,11 @@ void Font::draw(Canvas& canvas, const std::string& text, float x, float baseline
         int ix = int(std::floor(x));
         float shiftX = x - float(ix);
         int x0, y0, x1, y1;
-        stbtt_GetGlyphBitmapBoxSubpixel(info, glyph, scale, scale, shiftX, shiftY, &x0, &y0, &x1, &y1);
+        stbtt_GetGlyphBitmapBoxSubpixel(info, glyph, scale, scaleY, shiftX, shiftY, &x0, &y0, &x1, &y1);
         int w = x1 - x0, h = y1 - y0;
         if (w > 0 && h > 0) {
             bitmap.assign(size_t(w) * size_t(h), 0);
-            stbtt_MakeGlyphBitmapSubpixel(info, bitmap.data(), w, h, w, scale, scale, shiftX, shiftY, glyph);
+            stbtt_MakeGlyphBitmapSubpixel(info, bitmap.data(), w, h, w, scale, scaleY, shiftX, shiftY, glyph);
             for (int j = 0; j < h; ++j)
                 for (int i = 0; i < w; ++i)
                     canvas.blend(ix + x0 + i, y + y0 + j, c, float(bitmap[size_t(j) * size_t(w) + size_t(i)]) / 255.0f);
@@ -203,6 +203,14 @@ void Font::drawCentered(Canvas& canvas, const std::string& text, float cx, float
     stbtt_GetCodepointBox(&impl_->info, 'H', &x0, &y0, &x1, &y1);
     float capHeight = scale * float(y1);
     draw(canvas, text, cx - textWidth(text, pixelHeight) * 0.5f, cy + capHeight * 0.5f, pixelHeight, c);
+}
+
+void Font::inkExtent(int codepoint, float pixelHeight, float& left, float& right) const {
+    float scale = stbtt_ScaleForPixelHeight(&impl_->info, pixelHeight);
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    if (!stbtt_GetCodepointBox(&impl_->info, codepoint, &x0, &y0, &x1, &y1)) x0 = x1 = 0;
+    left = scale * float(x0);
+    right = scale * float(x1);
 }
 
 bool Font::hasGlyph(int codepoint) const { return stbtt_FindGlyphIndex(&impl_->info, codepoint) != 0; }

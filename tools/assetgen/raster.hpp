@@ -52,11 +52,14 @@ public:
     static std::unique_ptr<Font> load(const std::string& path, std::string& error);
     ~Font();
 
-    // Width in pixels of `text` at `pixelHeight` (the font's ascent-to-descent height).
-    float textWidth(const std::string& text, float pixelHeight) const;
+    // Width in pixels of `text` at `pixelHeight` (the font's ascent-to-descent height), with the
+    // glyphs stretched `stretchX` times sideways.
+    float textWidth(const std::string& text, float pixelHeight, float stretchX = 1.0f) const;
     // Draws `text` with its baseline's left end at (x, baseline).
     void draw(Canvas& canvas, const std::string& text, float x, float baseline, float pixelHeight,
-              Color c) const;
+              Color c, float stretchX = 1.0f) const;
+    // Left and right ends of the glyph's ink from its origin, in pixels (both 0 without ink).
+    void inkExtent(int codepoint, float pixelHeight, float& left, float& right) const;
     // Draws `text` centred on (cx, cy): horizontally on its advance, vertically on its cap height.
     void drawCentered(Canvas& canvas, const std::string& text, float cx, float cy, float pixelHeight,
                       Color c) const;
