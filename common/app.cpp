@@ -76,7 +76,7 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
     config.height = options_.height;
     config.samples = options_.msaa >= 0 ? options_.msaa : (window ? 4 : 0);
     config.title = title_;
-    config.vsync = !options_.benchmark;
+    config.vsync = options_.vsync >= 0 ? options_.vsync == 1 : !options_.benchmark;
     std::string error;
     context_ = createContext(config, error);
     if (!context_) {
@@ -97,8 +97,9 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
         std::printf("backend: %s\nvendor: %s\nrenderer: %s\nversion: %s\nglsl: %s\n"
                     "size: %dx%d, msaa %d, error checks: %s\n",
                     context_->description().c_str(), str(GL_VENDOR), str(GL_RENDERER), str(GL_VERSION),
-                    str(GL_SHADING_LANGUAGE_VERSION), width(), height(), config.samples,
+                    str(GL_SHADING_LANGUAGE_VERSION), width(), height(), context_->samples(),
                     debug ? "KHR_debug output" : "glGetError");
+        if (window) std::printf("vsync: %s\n", config.vsync ? "on" : "off");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, context_->screenFramebuffer());
     glViewport(0, 0, width(), height());
@@ -113,6 +114,7 @@ void App::printStats(bool all) {
         if (!all && !passes_.frameComplete(nextStatsFrame_)) break;
         std::printf("stats: frame %d: %s\n", nextStatsFrame_, passes_.describeFrame(nextStatsFrame_).c_str());
     }
+    std::fflush(stdout);  // whole lines, as they come: a test may be reading them
 }
 
 static std::string jsonString(const std::string& s) {
@@ -184,8 +186,14 @@ App::~App() {
 
 double App::wallClock() const { return clockSeconds() - clockStart_; }
 
-int App::width() const { return context_ ? context_->width() : options_.width; }
-int App::height() const { return context_ ? context_->height() : options_.height; }
+int App::width() const {
+    if (!context_) return options_.width;
+    return frameIndex_ >= 0 ? frameWidth_ : context_->width();
+}
+int App::height() const {
+    if (!context_) return options_.height;
+    return frameIndex_ >= 0 ? frameHeight_ : context_->height();
+}
 unsigned int App::screenFramebuffer() const { return context_ ? context_->screenFramebuffer() : 0; }
 bool App::headless() const { return !context_ || context_->headless(); }
 void* App::nativeWindow() const { return context_ ? context_->nativeWindow() : nullptr; }
@@ -278,6 +286,7 @@ bool App::frame() {
     if (!context_) return false;
     if (frameIndex_ >= 0) endFrame();
     if (stop_) return false;
+    if (!waitUntilDrawable()) return false;
     ++frameIndex_;
     setGLErrorFrame(frameIndex_);
     passes_.beginFrame(frameIndex_);
@@ -285,6 +294,37 @@ bool App::frame() {
     double t = realClock_ ? clockSeconds() - clockStart_ : frameIndex_ * options_.dt;
     deltaTime_ = frameIndex_ == 0 ? options_.dt : t - time_;
     time_ = t;
+
+    // The framebuffer's size, read once a frame, drives the viewport (the text never resizes;
+    // a window can). Lessons size their own targets from it when sizeChanged().
+    int w = context_->width(), h = context_->height();
+    sizeChanged_ = frameIndex_ == 0 || w != frameWidth_ || h != frameHeight_;
+    frameWidth_ = w;
+    frameHeight_ = h;
+    glBindFramebuffer(GL_FRAMEBUFFER, context_->screenFramebuffer());
+    glViewport(0, 0, w, h);
+    return true;
+}
+
+// A minimised window (or a 0x0 framebuffer) draws nothing: the loop waits here, the clock
+// stops, and the lesson goes on where it was once the window is back. False if it was closed.
+bool App::waitUntilDrawable() {
+    if (context_->drawable()) return true;
+    double pausedAt = clockSeconds();
+    if (options_.verbose) std::printf("%s: window minimised, waiting\n", name_.c_str());
+    std::fflush(stdout);
+    while (!context_->drawable()) {
+        if (context_->closeRequested()) {
+            stop_ = true;
+            finish();
+            return false;
+        }
+        context_->waitEvents(0.1);
+    }
+    clockStart_ += clockSeconds() - pausedAt;
+    frameStart_ = clockSeconds();
+    if (options_.verbose) std::printf("%s: window restored\n", name_.c_str());
+    std::fflush(stdout);
     return true;
 }
 
@@ -298,6 +338,7 @@ bool App::saveScreenshot(const std::string& path) {
     }
     char full[PATH_MAX];
     std::printf("wrote %s\n", realpath(path.c_str(), full) ? full : path.c_str());
+    std::fflush(stdout);
     return true;
 }
 
@@ -317,9 +358,7 @@ void App::endFrame() {
     checkGLErrors();
     bool last = (framesWanted_ > 0 && frameIndex_ + 1 >= framesWanted_) || context_->closeRequested();
     if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F12)) {
-        std::string path = options_.screenshot.empty() ? name_ + "-" + std::to_string(frameIndex_) + ".png"
-                                                       : options_.screenshot;
-        saveScreenshot(path);
+        saveScreenshot(name_ + "-" + std::to_string(frameIndex_) + ".png");  // in the working folder
     }
     if (last && !options_.screenshot.empty()) saveScreenshot(options_.screenshot);
     context_->present();
@@ -332,13 +371,17 @@ void App::endFrame() {
     checkGLErrors();
     if (last) {
         stop_ = true;
-        passes_.collect(true);
-        if (options_.stats) printStats(true);
-        if (options_.benchmark) printBenchmark();
-        if (context_->headless() && options_.screenshot.empty() && options_.frames == 0)
-            std::printf("%s: rendered %d frame headless (%s); add --screenshot F.png to keep it\n", name_.c_str(),
-                        frameIndex_ + 1, backendName(options_.backend));
+        finish();
     }
+}
+
+void App::finish() {
+    passes_.collect(true);
+    if (options_.stats) printStats(true);
+    if (options_.benchmark) printBenchmark();
+    if (context_->headless() && options_.screenshot.empty() && options_.frames == 0)
+        std::printf("%s: rendered %d frame headless (%s); add --screenshot F.png to keep it\n", name_.c_str(),
+                    frameIndex_ + 1, backendName(options_.backend));
 }
 
 }  // namespace ogl

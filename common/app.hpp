@@ -44,8 +44,12 @@ public:
     // Real seconds since the App started, whatever the backend (for timing, never for animation).
     double wallClock() const;
     int frameIndex() const { return frameIndex_; }
+    // The framebuffer's size this frame (not the window's: they differ on HiDPI screens).
     int width() const;
     int height() const;
+    // True on the first frame and on each frame whose framebuffer size differs from the last
+    // one's (a resized window): rebuild screen-sized targets then.
+    bool sizeChanged() const { return sizeChanged_; }
     // Bind this where the tutorial binds framebuffer 0.
     unsigned int screenFramebuffer() const;
     bool headless() const;
@@ -81,6 +85,8 @@ public:
 
 private:
     void endFrame();
+    bool waitUntilDrawable();
+    void finish();
     bool saveScreenshot(const std::string& path);
     void printStats(bool all);
     void printBenchmark() const;
@@ -100,6 +106,8 @@ private:
     int framesWanted_ = 0;  // 0: until closed
     bool stop_ = false;
     bool realClock_ = false;
+    bool sizeChanged_ = false;
+    int frameWidth_ = 0, frameHeight_ = 0;
     double time_ = 0, deltaTime_ = 0, clockStart_ = 0;
 };
 

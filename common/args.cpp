@@ -222,6 +222,13 @@ ParseResult parseArgs(const std::vector<std::string>& args, const std::vector<Kn
         } else if (arg == "--msaa") {
             ok = p.value(arg, inlineValue, hasInline, v) && intInRange(arg, v, 0, 32, n, error);
             if (ok) o.msaa = int(n);
+        } else if (arg == "--vsync") {
+            ok = p.value(arg, inlineValue, hasInline, v);
+            if (ok && v != "on" && v != "off") {
+                error = "--vsync expects on or off, got '" + v + "'";
+                ok = false;
+            }
+            if (ok) o.vsync = v == "on" ? 1 : 0;
         } else if (arg == "--screenshot") {
             ok = p.value(arg, inlineValue, hasInline, o.screenshot);
             if (ok && o.screenshot.empty()) {
@@ -333,6 +340,7 @@ std::string usage(const std::string& program, const std::string& title, const st
     line("--frames N", "stop after N frames (headless default 1)");
     line("--dt S", "simulated seconds per frame (default 1/60; headless time is frame x dt)");
     line("--msaa N", "samples per pixel (default 4 in a window, 0 headless)");
+    line("--vsync on|off", "window: wait for the display at each swap (default on, off with --benchmark)");
     line("--screenshot F.png", "write the last frame as PNG (F12 in a window too)");
     line("--assets DIR", "load the lesson's files from DIR first");
     line("--seed N", "seed of every random number (default 1)");

@@ -42,6 +42,7 @@ struct Options {
     double dt = 1.0 / 60.0;  // simulated seconds per frame
     bool dtGiven = false;
     int msaa = -1;           // -1: the default (4 in a window, 0 headless)
+    int vsync = -1;          // window swap interval: -1 the default (on, off for --benchmark), 0 off, 1 on
     std::string screenshot;
     std::string assets;
     uint32_t seed = 1;

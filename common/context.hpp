@@ -30,6 +30,11 @@ public:
     virtual bool headless() const = 0;
     // Ends a frame: swap and poll events in a window, resolve the samples headless.
     virtual void present() = 0;
+    // False while there is nothing to draw into: a minimised or unmapped window, or a 0x0
+    // framebuffer. Always true headless.
+    virtual bool drawable() { return true; }
+    // Sleeps until an event arrives or `seconds` pass (a window waiting to be restored).
+    virtual void waitEvents(double seconds) { (void)seconds; }
     // ESC pressed or the window closed. Never true headless.
     virtual bool closeRequested() = 0;
     // True once for each press of the key (GLFW key code). Never true headless.

@@ -42,6 +42,14 @@ public:
         glfwSwapBuffers(window);
         glfwPollEvents();
     }
+    bool drawable() override {
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window, &w, &h);
+        // An iconified X11 window keeps its size but is unmapped (ICCCM); Windows makes it 0x0.
+        return w > 0 && h > 0 && !glfwGetWindowAttrib(window, GLFW_ICONIFIED) &&
+               glfwGetWindowAttrib(window, GLFW_VISIBLE);
+    }
+    void waitEvents(double seconds) override { glfwWaitEventsTimeout(seconds); }
     bool closeRequested() override {
         return glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS || glfwWindowShouldClose(window);
     }
@@ -53,7 +61,30 @@ public:
         return pressed;
     }
     bool readPixels(std::vector<uint8_t>& rgba) override {
-        return readFramebufferTopDown(0, true, width(), height(), rgba);
+        int w = width(), h = height();
+        if (samples_ == 0) return readFramebufferTopDown(0, true, w, h, rgba);
+        // Mesa's glReadPixels of a multisampled window returns one sample per pixel, not their
+        // average (measured on llvmpipe under Xvfb: hard edges). Resolve with a blit, as
+        // headless does, so F12 saves what the window shows.
+        GLint read = 0, draw = 0;
+        glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+        GLuint fbo = 0, colour = 0;
+        glGenRenderbuffers(1, &colour);
+        glBindRenderbuffer(GL_RENDERBUFFER, colour);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+        glGenFramebuffers(1, &fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+        glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        glReadBuffer(GL_BACK);
+        glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        bool ok = readFramebufferTopDown(fbo, false, w, h, rgba);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw));
+        glDeleteFramebuffers(1, &fbo);
+        glDeleteRenderbuffers(1, &colour);
+        return ok;
     }
     void* nativeWindow() override { return window; }
     int samples() const override { return samples_; }

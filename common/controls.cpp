@@ -18,7 +18,7 @@ glm::vec3 Controls::direction() const {
 }
 
 void Controls::update(const InputState& in) {
-    if (!haveCursor_) {  // the first frame has no previous cursor position: no turn
+    if (!haveCursor_ || in.settle) {  // no previous position to compare with: no turn
         lastX_ = in.cursorX;
         lastY_ = in.cursorY;
         haveCursor_ = true;
@@ -75,8 +75,50 @@ Controls& controls() {
 }
 
 namespace {
+// Why the camera no longer jumps when a lesson starts in a window (and why the text's code,
+// which re-centres the cursor itself, does not need this): with GLFW_CURSOR_DISABLED, GLFW
+// keeps a virtual cursor position, and three things move it without any mouse motion.
+//  - Capturing the cursor warps the pointer to the window's centre; the X server delivers that
+//    warp (and the one undoing a focus change) a poll or two later, when GLFW no longer
+//    recognises it, so it reads as a move (measured under Xvfb: +128,+128 px on the 2nd frame).
+//  - Entering the window sets the virtual position to the pointer's place in the window.
+//  - Losing and regaining focus releases and re-captures the pointer (a warp again).
+// So: raw motion where GLFW offers it (device deltas: no warp, no pointer acceleration), and
+// for the frame of a capture, an enter or a focus change and the kSettleFrames - 1 after it, the
+// cursor position is taken as the new reference instead of as motion. Motion in those few frames
+// is dropped; none is invented.
+constexpr int kSettleFrames = 3;
 double g_scroll = 0;
-void onScroll(GLFWwindow*, double, double yoffset) { g_scroll += yoffset; }
+int g_settleFrames = 0;
+bool g_focused = true;
+// The callbacks chain to any set before ours (an overlay may want the same events).
+GLFWscrollfun g_nextScroll = nullptr;
+GLFWcursorenterfun g_nextEnter = nullptr;
+GLFWwindowfocusfun g_nextFocus = nullptr;
+
+void onScroll(GLFWwindow* w, double xoffset, double yoffset) {
+    g_scroll += yoffset;
+    if (g_nextScroll) g_nextScroll(w, xoffset, yoffset);
+}
+void onCursorEnter(GLFWwindow* w, int entered) {
+    g_settleFrames = kSettleFrames;
+    if (g_nextEnter) g_nextEnter(w, entered);
+}
+void onFocus(GLFWwindow* w, int focused) {
+    g_focused = focused == GLFW_TRUE;
+    g_settleFrames = kSettleFrames;
+    if (g_nextFocus) g_nextFocus(w, focused);
+}
+
+void captureCursor(GLFWwindow* window) {
+    glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_DISABLED);
+    if (glfwRawMouseMotionSupported()) glfwSetInputMode(window, GLFW_RAW_MOUSE_MOTION, GLFW_TRUE);
+    g_nextScroll = glfwSetScrollCallback(window, onScroll);
+    g_nextEnter = glfwSetCursorEnterCallback(window, onCursorEnter);
+    g_nextFocus = glfwSetWindowFocusCallback(window, onFocus);
+    g_focused = glfwGetWindowAttrib(window, GLFW_FOCUSED) == GLFW_TRUE;
+    g_settleFrames = kSettleFrames;
+}
 }  // namespace
 
 }  // namespace ogl
@@ -91,10 +133,7 @@ void computeMatricesFromInputs() {
     if (!started) {
         started = true;
         if (app && app->hasKnob("camera")) c.setPose(app->knob("camera"));  // checked by the parser
-        if (window) {  // GLFW 3: a disabled cursor reports unbounded motion, so no re-centring
-            glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_DISABLED);
-            glfwSetScrollCallback(window, onScroll);
-        }
+        if (window) captureCursor(window);
     }
     if (app) {
         in.width = app->width();
@@ -103,6 +142,8 @@ void computeMatricesFromInputs() {
     }
     if (window) {
         glfwGetCursorPos(window, &in.cursorX, &in.cursorY);
+        in.settle = g_settleFrames > 0 || !g_focused;  // an unfocused window has no mouse to follow
+        if (g_settleFrames > 0) --g_settleFrames;
         auto down = [&](int a, int b) {
             return glfwGetKey(window, a) == GLFW_PRESS || glfwGetKey(window, b) == GLFW_PRESS;
         };

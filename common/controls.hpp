@@ -17,6 +17,9 @@ struct InputState {
     double cursorX = 0, cursorY = 0;  // pixels; the cursor is disabled, so it moves without bound
     bool forward = false, back = false, left = false, right = false;
     double scroll = 0;     // wheel offset since the last frame
+    // The cursor's position this frame is not motion (the cursor was just captured, entered the
+    // window or the window changed focus): take it as the new reference, turn nothing.
+    bool settle = false;
     int width = 1024, height = 768;
     double deltaTime = 1.0 / 60.0;
 };
@@ -25,7 +28,7 @@ struct InputState {
 // the mouse turns by pixels moved, not pixels × deltaTime (the text multiplies, which makes
 // turning frame-rate dependent; the upstream code does not); the pitch stops short of ±90°
 // (the text's exercise); the yaw is kept in [-π, π) so hours of turning lose no precision;
-// the first frame does not jump; the aspect follows the framebuffer.
+// the first frame and every settling frame do not turn; the aspect follows the framebuffer.
 class Controls {
 public:
     glm::vec3 position = glm::vec3(0, 0, 5);

@@ -8,7 +8,7 @@ packages=(
   libegl-dev libgl1-mesa-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev
   libstb-dev libtinyobjloader-dev fonts-dejavu-core
   libgtest-dev googletest libbenchmark-dev
-  xvfb xauth
+  xvfb xauth xdotool
   python3-matplotlib
 )
 

@@ -30,14 +30,6 @@ int main(int argc, char** argv) {
     // Get a handle for our "MVP" uniform. Only at initialisation time.
     GLuint MatrixID = glGetUniformLocation(programID, "MVP");
 
-    // Modern GLM takes radians (the text's GLM took degrees), and glm::perspective's angle is
-    // the vertical field of view (the text's comment says horizontal). The aspect follows the
-    // framebuffer (4:3 at the default 1024x768, as in the text).
-    float aspect = float(app.width()) / float(app.height());
-    glm::mat4 Projection = glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f);
-    if (app.knob("projection") == "ortho")  // in world units; wide enough to show the triangle whole
-        Projection = glm::ortho(-2.0f * aspect, 2.0f * aspect, -2.0f, 2.0f, 0.1f, 100.0f);
-
     // Camera matrix
     glm::mat4 View = glm::lookAt(
         glm::vec3(4, 3, 3),  // Camera is at (4,3,3), in World Space
@@ -55,9 +47,6 @@ int main(int argc, char** argv) {
     if (app.knob("model") == "trs") Model = TranslationMatrix * RotationMatrix * ScalingMatrix;
     if (app.knob("model") == "srt") Model = ScalingMatrix * RotationMatrix * TranslationMatrix;
 
-    // Our ModelViewProjection : multiplication of our 3 matrices (the other way around).
-    glm::mat4 MVP = Projection * View * Model;
-
     static const GLfloat g_vertex_buffer_data[] = {
         -1.0f, -1.0f, 0.0f,
          1.0f, -1.0f, 0.0f,
@@ -69,9 +58,22 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
 
+    bool ortho = app.knob("projection") == "ortho";
     while (app.frame()) {
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT);
+
+        // Modern GLM takes radians (the text's GLM took degrees), and glm::perspective's angle is
+        // the vertical field of view (the text's comment says horizontal). The aspect follows the
+        // framebuffer (4:3 at the default 1024x768, as in the text), which a window may resize,
+        // so the projection is made each frame rather than once before the loop.
+        float aspect = float(app.width()) / float(app.height());
+        glm::mat4 Projection = glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f);
+        if (ortho)  // in world units; wide enough to show the triangle whole
+            Projection = glm::ortho(-2.0f * aspect, 2.0f * aspect, -2.0f, 2.0f, 0.1f, 100.0f);
+
+        // Our ModelViewProjection : multiplication of our 3 matrices (the other way around).
+        glm::mat4 MVP = Projection * View * Model;
 
         glUseProgram(programID);
 

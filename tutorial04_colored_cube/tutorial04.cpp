@@ -42,12 +42,9 @@ int main(int argc, char** argv) {
     if (!programID) return app.fail("cannot build the shader program");
     GLuint MatrixID = glGetUniformLocation(programID, "MVP");
 
-    glm::mat4 Projection =
-        glm::perspective(glm::radians(45.0f), float(app.width()) / float(app.height()), 0.1f, 100.0f);
     // The text's note: "if you don't see the problem, put the camera at (4,3,-3)".
     glm::mat4 View = glm::lookAt(glm::vec3(4, 3, -3), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
     glm::mat4 Model = glm::mat4(1.0f);
-    glm::mat4 MVP = Projection * View * Model;
 
     // Our vertices: 12 triangles, 12*3 vertices, in common/cube.hpp (lessons 5 and 6 reuse
     // them). The text's array is cut short and partly wrong; that one is complete.
@@ -80,7 +77,7 @@ int main(int argc, char** argv) {
     bool withTriangle = app.knobOn("with-triangle");
     static const GLfloat g_triangle_buffer_data[] = {-1.0f, -1.0f, 0.0f, 1.0f, -1.0f, 0.0f, 0.0f, 1.0f, 0.0f};
     static const GLfloat g_triangle_color_data[] = {1, 0, 0, 1, 0, 0, 1, 0, 0};
-    glm::mat4 TriangleMVP = Projection * View * glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 3.0f));
+    glm::mat4 TriangleModel = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 3.0f));
     GLuint trianglebuffer = 0, trianglecolorbuffer = 0;
     if (withTriangle) {
         glGenBuffers(1, &trianglebuffer);
@@ -110,6 +107,11 @@ int main(int argc, char** argv) {
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
+        // The projection follows the framebuffer's aspect, each frame: a window may be resized.
+        glm::mat4 Projection =
+            glm::perspective(glm::radians(45.0f), float(app.width()) / float(app.height()), 0.1f, 100.0f);
+        glm::mat4 MVP = Projection * View * Model;
+
         if (animate) {  // new colours each frame, a smooth wave from each vertex's own phase
             GLfloat animated[12 * 3 * 3];
             for (int i = 0; i < 12 * 3 * 3; i++)
@@ -120,7 +122,7 @@ int main(int argc, char** argv) {
 
         glUseProgram(programID);
         draw(vertexbuffer, colorbuffer, 12 * 3, MVP);  // 12*3 indices starting at 0 -> 12 triangles
-        if (withTriangle) draw(trianglebuffer, trianglecolorbuffer, 3, TriangleMVP);
+        if (withTriangle) draw(trianglebuffer, trianglecolorbuffer, 3, Projection * View * TriangleModel);
     }
 
     glDeleteBuffers(1, &vertexbuffer);

@@ -34,11 +34,8 @@ int main(int argc, char** argv) {
     if (!programID) return app.fail("cannot build the shader program");
     GLuint MatrixID = glGetUniformLocation(programID, "MVP");
 
-    glm::mat4 Projection =
-        glm::perspective(glm::radians(45.0f), float(app.width()) / float(app.height()), 0.1f, 100.0f);
     glm::mat4 View = glm::lookAt(glm::vec3(4, 3, 3), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
     glm::mat4 Model = glm::mat4(1.0f);
-    glm::mat4 MVP = Projection * View * Model;
 
     // Load the texture. All three loaders give OpenGL's row order (the picture's bottom row
     // at v = 0), so the same UVs fit every format; the text instead flips V for DDS.
@@ -84,6 +81,11 @@ int main(int argc, char** argv) {
     while (app.frame()) {
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+        // The projection follows the framebuffer's aspect, each frame: a window may be resized.
+        glm::mat4 Projection =
+            glm::perspective(glm::radians(45.0f), float(app.width()) / float(app.height()), 0.1f, 100.0f);
+        glm::mat4 MVP = Projection * View * Model;
 
         glUseProgram(programID);
         glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);

@@ -31,6 +31,82 @@ static GLuint emptyTexture(GLint internalFormat, GLenum format, GLenum type, int
     return texture;
 }
 
+// The framebuffer and everything attached to it, all of the screen's size.
+struct RenderTargets {
+    std::string variant;
+    GLint samples = 4;
+    int width = 0, height = 0;
+    GLuint FramebufferName = 0;  // the framebuffer, which regroups 0, 1, or more textures, and 0 or 1 depth buffer
+    GLuint renderedTexture = 0, normalTexture = 0, depthTexture = 0, depthrenderbuffer = 0;
+    GLuint msaaFramebuffer = 0, msaaRenderbuffers[2] = {0, 0};
+};
+
+// Makes the targets at width x height; returns what is wrong when a framebuffer is incomplete.
+static std::string makeTargets(RenderTargets& t, int width, int height) {
+    t.width = width;
+    t.height = height;
+    glGenFramebuffers(1, &t.FramebufferName);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.FramebufferName);
+
+    // The texture we're going to render to (and, for mrt, a second one for the normals).
+    t.renderedTexture = emptyTexture(GL_RGB, GL_RGB, GL_UNSIGNED_BYTE, width, height);
+    if (t.variant == "depth") {  // depth into a texture we can sample, instead of a renderbuffer
+        t.depthTexture = emptyTexture(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, width, height);
+        glFramebufferTexture(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, t.depthTexture, 0);
+    } else {  // the depth buffer: Suzanne needs the depth test
+        glGenRenderbuffers(1, &t.depthrenderbuffer);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.depthrenderbuffer);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depthrenderbuffer);
+    }
+    // Set "renderedTexture" as our colour attachment #0 (the last 0 is the mip level).
+    glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, t.renderedTexture, 0);
+    // Set the list of draw buffers. Only colour attachments may be listed: the text's
+    // example with GL_DEPTH_ATTACHMENT in it is GL_INVALID_ENUM.
+    std::vector<GLenum> DrawBuffers = {GL_COLOR_ATTACHMENT0};
+    if (t.variant == "mrt") {
+        t.normalTexture = emptyTexture(GL_RGB, GL_RGB, GL_UNSIGNED_BYTE, width, height);
+        glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, t.normalTexture, 0);
+        DrawBuffers.push_back(GL_COLOR_ATTACHMENT1);
+    }
+    glDrawBuffers(GLsizei(DrawBuffers.size()), DrawBuffers.data());
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        return std::string("the render-to-texture framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status);
+
+    // --variant msaa: Suzanne goes into a multisampled framebuffer, which no shader can
+    // sample directly; glBlitFramebuffer resolves it into renderedTexture.
+    if (t.variant == "msaa") {
+        glGenFramebuffers(1, &t.msaaFramebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, t.msaaFramebuffer);
+        glGenRenderbuffers(2, t.msaaRenderbuffers);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.msaaRenderbuffers[0]);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, t.samples, GL_RGB8, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaaRenderbuffers[0]);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.msaaRenderbuffers[1]);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, t.samples, GL_DEPTH_COMPONENT24, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.msaaRenderbuffers[1]);
+        status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE)
+            return std::string("the multisampled framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status);
+    }
+    return "";
+}
+
+static void deleteTargets(RenderTargets& t) {
+    glDeleteFramebuffers(1, &t.FramebufferName);
+    glDeleteFramebuffers(1, &t.msaaFramebuffer);
+    glDeleteRenderbuffers(2, t.msaaRenderbuffers);
+    glDeleteRenderbuffers(1, &t.depthrenderbuffer);
+    glDeleteTextures(1, &t.renderedTexture);
+    glDeleteTextures(1, &t.normalTexture);
+    glDeleteTextures(1, &t.depthTexture);
+    RenderTargets empty;
+    empty.variant = t.variant;
+    empty.samples = t.samples;
+    t = empty;
+}
+
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 14 - Render To Texture",
                  {ogl::cameraKnob(),
@@ -40,7 +116,6 @@ int main(int argc, char** argv) {
                   ogl::Knob::number("samples", 4, "samples of --variant msaa", 2, 16)});
     if (!app.ok()) return app.exitCode();
     const std::string variant = app.knob("variant");
-    const int width = app.width(), height = app.height();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
     glEnable(GL_DEPTH_TEST);
@@ -94,60 +169,16 @@ int main(int argc, char** argv) {
     // ---------------------------------------------
     // Render to Texture - specific code begins here
     // ---------------------------------------------
-
-    // The framebuffer, which regroups 0, 1, or more textures, and 0 or 1 depth buffer.
-    GLuint FramebufferName = 0;
-    glGenFramebuffers(1, &FramebufferName);
-    glBindFramebuffer(GL_FRAMEBUFFER, FramebufferName);
-
-    // The texture we're going to render to (and, for mrt, a second one for the normals).
-    GLuint renderedTexture = emptyTexture(GL_RGB, GL_RGB, GL_UNSIGNED_BYTE, width, height);
-    GLuint normalTexture = 0, depthTexture = 0, depthrenderbuffer = 0;
-    if (variant == "depth") {  // depth into a texture we can sample, instead of a renderbuffer
-        depthTexture = emptyTexture(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, width, height);
-        glFramebufferTexture(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, depthTexture, 0);
-    } else {  // the depth buffer: Suzanne needs the depth test
-        glGenRenderbuffers(1, &depthrenderbuffer);
-        glBindRenderbuffer(GL_RENDERBUFFER, depthrenderbuffer);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depthrenderbuffer);
-    }
-    // Set "renderedTexture" as our colour attachment #0 (the last 0 is the mip level).
-    glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, renderedTexture, 0);
-    // Set the list of draw buffers. Only colour attachments may be listed: the text's
-    // example with GL_DEPTH_ATTACHMENT in it is GL_INVALID_ENUM.
-    std::vector<GLenum> DrawBuffers = {GL_COLOR_ATTACHMENT0};
-    if (variant == "mrt") {
-        normalTexture = emptyTexture(GL_RGB, GL_RGB, GL_UNSIGNED_BYTE, width, height);
-        glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, normalTexture, 0);
-        DrawBuffers.push_back(GL_COLOR_ATTACHMENT1);
-    }
-    glDrawBuffers(GLsizei(DrawBuffers.size()), DrawBuffers.data());
-    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        return app.fail(std::string("the render-to-texture framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status));
-
-    // --variant msaa: Suzanne goes into a multisampled framebuffer, which no shader can
-    // sample directly; glBlitFramebuffer resolves it into renderedTexture.
-    GLuint msaaFramebuffer = 0, msaaRenderbuffers[2] = {0, 0};
-    if (variant == "msaa") {
-        GLint maxSamples = 0, samples = GLint(app.knobNumber("samples"));
-        glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-        if (samples > maxSamples)
-            return app.fail("--samples " + std::to_string(samples) + ": at most " + std::to_string(maxSamples) + " here");
-        glGenFramebuffers(1, &msaaFramebuffer);
-        glBindFramebuffer(GL_FRAMEBUFFER, msaaFramebuffer);
-        glGenRenderbuffers(2, msaaRenderbuffers);
-        glBindRenderbuffer(GL_RENDERBUFFER, msaaRenderbuffers[0]);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGB8, width, height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaaRenderbuffers[0]);
-        glBindRenderbuffer(GL_RENDERBUFFER, msaaRenderbuffers[1]);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaaRenderbuffers[1]);
-        status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-        if (status != GL_FRAMEBUFFER_COMPLETE)
-            return app.fail(std::string("the multisampled framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status));
-    }
+    // The render targets have the framebuffer's size, so they are made on the first frame and
+    // made again when a window is resized (makeTargets, below main).
+    RenderTargets targets;
+    targets.variant = variant;
+    targets.samples = GLint(app.knobNumber("samples"));
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (variant == "msaa" && targets.samples > maxSamples)
+        return app.fail("--samples " + std::to_string(targets.samples) + ": at most " + std::to_string(maxSamples) +
+                        " here");
 
     // The fullscreen quad: 2 triangles covering clip space.
     static const GLfloat g_quad_vertex_buffer_data[] = {
@@ -163,6 +194,17 @@ int main(int argc, char** argv) {
     GLuint timeID = glGetUniformLocation(quad_programID, "time");
 
     while (app.frame()) {
+        if (app.sizeChanged()) {
+            deleteTargets(targets);
+            std::string error = makeTargets(targets, app.width(), app.height());
+            if (!error.empty()) {
+                deleteTargets(targets);
+                app.fail(error);
+                break;
+            }
+        }
+        const int width = targets.width, height = targets.height;
+        GLuint FramebufferName = targets.FramebufferName, msaaFramebuffer = targets.msaaFramebuffer;
         {
             auto pass = app.pass("scene");
             // Render to our framebuffer (the multisampled one for --variant msaa).
@@ -216,11 +258,11 @@ int main(int argc, char** argv) {
 
             // Bind our texture in Texture Unit 0 (and the normals in unit 1 for mrt).
             glActiveTexture(GL_TEXTURE0);
-            glBindTexture(GL_TEXTURE_2D, variant == "depth" ? depthTexture : renderedTexture);
+            glBindTexture(GL_TEXTURE_2D, variant == "depth" ? targets.depthTexture : targets.renderedTexture);
             glUniform1i(texID, 0);
             if (variant == "mrt") {
                 glActiveTexture(GL_TEXTURE1);
-                glBindTexture(GL_TEXTURE_2D, normalTexture);
+                glBindTexture(GL_TEXTURE_2D, targets.normalTexture);
                 glUniform1i(normalTexID, 1);
             }
             if (variant == "depth") {
@@ -238,13 +280,7 @@ int main(int argc, char** argv) {
         }
     }
 
-    glDeleteFramebuffers(1, &FramebufferName);
-    if (msaaFramebuffer) glDeleteFramebuffers(1, &msaaFramebuffer);
-    glDeleteRenderbuffers(2, msaaRenderbuffers);
-    glDeleteRenderbuffers(1, &depthrenderbuffer);
-    glDeleteTextures(1, &renderedTexture);
-    glDeleteTextures(1, &normalTexture);
-    glDeleteTextures(1, &depthTexture);
+    deleteTargets(targets);
     glDeleteBuffers(1, &quad_vertexbuffer);
     glDeleteBuffers(1, &vertexbuffer);
     glDeleteBuffers(1, &uvbuffer);

@@ -22,10 +22,6 @@ foreach(line ${case_lines})
     FIXTURES_REQUIRED "render.${name}.egl;render.${name}.osmesa" LABELS render)
 endforeach()
 
-add_test(NAME window.tutorial02_red_triangle
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh ${CMAKE_BINARY_DIR} ${golden_dir} ${out_dir})
-set_tests_properties(window.tutorial02_red_triangle PROPERTIES LABELS "render;window" TIMEOUT 180)
-
 # Checks from first principles, and how the lessons behave as programs (files, flags).
 add_executable(render_checks firstprinciples_test.cpp lessons_test.cpp text_test.cpp shadow_test.cpp lesson_runner.cpp)
 target_link_libraries(render_checks PRIVATE ogl_common GTest::gtest_main)

@@ -38,6 +38,32 @@ TEST(App, RunsExactlyTheFramesAskedWithSimulatedTime) {
     EXPECT_EQ(app.exitCode(), 0);
 }
 
+TEST(App, EachFrameStartsOnTheScreenWithAFullViewportAndSaysWhenTheSizeChanged) {
+    Argv a({"app_test", "--backend", "egl", "--software", "--size", "40x30", "--frames", "3"});
+    ogl::App app(a.argc(), a.argv(), "test");
+    ASSERT_TRUE(app.ok());
+    GLuint fbo = 0;
+    glGenFramebuffers(1, &fbo);
+    std::vector<bool> changed;
+    while (app.frame()) {
+        GLint draw = -1, viewport[4] = {-1, -1, -1, -1};
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+        glGetIntegerv(GL_VIEWPORT, viewport);
+        EXPECT_EQ(GLuint(draw), app.screenFramebuffer());
+        EXPECT_EQ(viewport[0], 0);
+        EXPECT_EQ(viewport[1], 0);
+        EXPECT_EQ(viewport[2], 40);
+        EXPECT_EQ(viewport[3], 30);
+        changed.push_back(app.sizeChanged());
+        // What a lesson leaves at the end of its frame does not carry into the next one.
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glViewport(1, 2, 3, 4);
+    }
+    EXPECT_EQ(changed, (std::vector<bool>{true, false, false}));  // a headless size never changes
+    glDeleteFramebuffers(1, &fbo);
+    EXPECT_EQ(app.exitCode(), 0);
+}
+
 TEST(App, AGlErrorIsReportedWithItsFrameAndFailsTheExitStatus) {
     Argv a({"app_test", "--backend", "egl", "--software", "--size", "8x8", "--frames", "3"});
     ogl::App app(a.argc(), a.argv(), "test");

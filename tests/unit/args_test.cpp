@@ -21,6 +21,7 @@ TEST(Args, DefaultsFollowTheDesign) {
     EXPECT_EQ(r.options.height, 768);
     EXPECT_EQ(r.options.frames, 0);
     EXPECT_EQ(r.options.msaa, -1);
+    EXPECT_EQ(r.options.vsync, -1);  // on, off for --benchmark
     EXPECT_DOUBLE_EQ(r.options.dt, 1.0 / 60.0);
     EXPECT_EQ(r.options.seed, 1u);
     EXPECT_EQ(r.options.knobs.at("projection"), "perspective");
@@ -35,7 +36,7 @@ TEST(Args, DisplayMakesWindowTheDefaultBackend) {
 
 TEST(Args, ParsesEverySharedFlag) {
     auto r = parse({"--backend", "osmesa", "--size", "512x384", "--frames", "7", "--dt", "0.5", "--msaa", "4",
-                    "--screenshot", "a.png", "--assets", "/tmp", "--seed", "42", "--verbose", "--software"});
+                    "--screenshot", "a.png", "--assets", "/tmp", "--seed", "42", "--verbose", "--software", "--vsync", "off"});
     ASSERT_TRUE(r.ok) << r.error;
     const auto& o = r.options;
     EXPECT_EQ(o.backend, ogl::Backend::OSMesa);
@@ -50,6 +51,8 @@ TEST(Args, ParsesEverySharedFlag) {
     EXPECT_EQ(o.seed, 42u);
     EXPECT_TRUE(o.verbose);
     EXPECT_TRUE(o.software);
+    EXPECT_EQ(o.vsync, 0);
+    EXPECT_EQ(parse({"--vsync", "on"}).options.vsync, 1);
 }
 
 TEST(Args, AcceptsFlagEqualsValue) {
@@ -105,6 +108,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArgs{{"--seed", "4294967296"}, "--seed expects"},
                       BadArgs{{"--seed", "-1"}, "--seed expects"},
                       BadArgs{{"--backend", "vulkan"}, "--backend expects"},
+                      BadArgs{{"--vsync", "maybe"}, "--vsync expects on or off"},
                       BadArgs{{"--screenshot", ""}, "--screenshot needs"},
                       BadArgs{{"--verbose=yes"}, "takes no value"},
                       BadArgs{{"--upside-down=1"}, "takes no value"},
@@ -117,7 +121,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Args, UsageListsEveryFlagAndKnob) {
     std::string u = ogl::usage("lesson", "Title", kKnobs);
     for (const char* flag : {"--backend", "--gpu", "--software", "--size", "--frames", "--dt", "--msaa", "--screenshot",
-                             "--assets", "--seed", "--verbose", "--help", "--projection perspective|ortho", "--power",
+                             "--assets", "--seed", "--verbose", "--help", "--vsync on|off", "--projection perspective|ortho", "--power",
                              "--upside-down", "--camera"})
         EXPECT_NE(u.find(flag), std::string::npos) << flag;
 }

@@ -41,6 +41,25 @@ TEST(Controls, FirstFrameDoesNotJumpWhereverTheCursorIs) {
     EXPECT_FLOAT_EQ(c.verticalAngle, 0.0f);
 }
 
+TEST(Controls, SettlingFramesTakeTheCursorAsTheNewReference) {
+    // A capture, an enter or a focus change moves GLFW's virtual cursor without motion: those
+    // frames turn nothing, and motion after them turns from the new reference.
+    ogl::Controls c;
+    ogl::InputState in = still();
+    c.update(in);
+    in.cursorX = 128;  // what the capture's late warp reads as under Xvfb
+    in.cursorY = 128;
+    in.settle = true;
+    c.update(in);
+    EXPECT_FLOAT_EQ(c.horizontalAngle, 3.14159265f);
+    EXPECT_FLOAT_EQ(c.verticalAngle, 0.0f);
+    in.settle = false;
+    in.cursorX = 228;  // then 100 px of real motion
+    c.update(in);
+    EXPECT_NEAR(c.horizontalAngle, 3.14159265f - 0.5f, 1e-6);
+    EXPECT_FLOAT_EQ(c.verticalAngle, 0.0f);
+}
+
 TEST(Controls, MouseTurnsByPixelsMovedWhateverTheFrameRate) {
     for (double dt : {1.0 / 30.0, 1.0 / 144.0}) {
         ogl::Controls c;

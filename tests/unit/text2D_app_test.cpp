@@ -68,16 +68,18 @@ TEST(Text2DApp, TextPassOnlyInFramesThatPrintDrawnOnTheScreenWithStatePutBack) {
 
     GLint drawAfter = -1, viewportAfter[4] = {0, 0, 0, 0};
     bool depthAfter = false, blendAfter = true, screenInk = false, targetInk = true;
+    // Hooks run in the order they were added: this one sees the state text2D's hook left.
+    app.onEndOfFrame([&] {
+        if (app.frameIndex() != 1) return;
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawAfter);
+        glGetIntegerv(GL_VIEWPORT, viewportAfter);
+        depthAfter = glIsEnabled(GL_DEPTH_TEST), blendAfter = glIsEnabled(GL_BLEND);
+    });
     while (app.frame()) {
         int f = app.frameIndex();
         if (f == 2) {  // frame 1's end-of-frame hook has run
-            glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawAfter);
-            glGetIntegerv(GL_VIEWPORT, viewportAfter);
-            depthAfter = glIsEnabled(GL_DEPTH_TEST), blendAfter = glIsEnabled(GL_BLEND);
             screenInk = hasRedInk(app.screenFramebuffer(), app.width(), app.height());
             targetInk = hasRedInk(fbo, 16, 16);
-            glBindFramebuffer(GL_FRAMEBUFFER, app.screenFramebuffer());
-            glViewport(0, 0, app.width(), app.height());
         }
         glClearColor(0, 0, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
