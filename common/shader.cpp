@@ -1,5 +1,6 @@
 #include "shader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdio>
@@ -53,6 +54,43 @@ std::string annotateShaderLog(const std::string& file, const std::string& log) {
     return out;
 }
 
+static std::string definesText(const Defines& defines, const char* separator) {
+    std::string text;
+    for (const auto& [name, value] : defines) text += (text.empty() ? "" : separator) + name + " " + std::to_string(value);
+    return text;
+}
+
+std::string insertDefines(const std::string& source, const Defines& defines) {
+    if (defines.empty()) return source;
+    std::string lines;
+    for (const auto& [name, value] : defines) lines += "#define " + name + " " + std::to_string(value) + "\n";
+    // #version must come first; comments and blank lines may stand before it.
+    size_t version = source.find("#version");
+    if (version == std::string::npos) return lines + "#line 1\n" + source;
+    size_t end = source.find('\n', version);
+    if (end == std::string::npos) return source + "\n" + lines;
+    long line = 1 + long(std::count(source.begin(), source.begin() + long(end), '\n'));
+    // GLSL 3.30 #line N: the line after the directive is line N.
+    return source.substr(0, end + 1) + lines + "#line " + std::to_string(line + 1) + "\n" + source.substr(end + 1);
+}
+
+ShaderVariants::ShaderVariants(std::string vertexFile, std::string fragmentFile)
+    : vertexFile_(std::move(vertexFile)), fragmentFile_(std::move(fragmentFile)) {}
+
+GLuint ShaderVariants::get(const Defines& defines) {
+    std::string key = definesText(defines, " ");
+    auto it = programs_.find(key);
+    if (it != programs_.end()) return it->second;
+    GLuint program = LoadShaders(vertexFile_.c_str(), fragmentFile_.c_str(), defines);
+    if (program) programs_[key] = program;
+    return program;
+}
+
+void ShaderVariants::deleteAll() {
+    for (auto& [key, program] : programs_) glDeleteProgram(program);
+    programs_.clear();
+}
+
 }  // namespace ogl
 
 namespace {
@@ -68,8 +106,9 @@ std::string infoLog(GLuint object, bool program) {
     return message.data();
 }
 
-// Compiles one file into `shader`; prints the log with the file name on failure.
-bool compileFile(GLuint shader, const char* path) {
+// Compiles one file into `shader`, specialised by `defines`; prints the log with the file name
+// on failure.
+bool compileFile(GLuint shader, const char* path, const ogl::Defines& defines) {
     std::string found = ogl::findResourceOrComplain(path ? path : "");
     if (found.empty()) return false;
     std::string code, error;
@@ -83,7 +122,9 @@ bool compileFile(GLuint shader, const char* path) {
     }
     // The text prepends "\n" to each line it reads, which shifts the driver's line numbers
     // by one; the file goes in verbatim so that errors name the right line.
-    std::printf("Compiling shader : %s\n", path);
+    if (defines.empty()) std::printf("Compiling shader : %s\n", path);
+    else std::printf("Compiling shader : %s (%s)\n", path, ogl::definesText(defines, ", ").c_str());
+    code = ogl::insertDefines(code, defines);
     const char* source = code.c_str();
     GLint length = GLint(code.size());
     glShaderSource(shader, 1, &source, &length);
@@ -102,10 +143,14 @@ bool compileFile(GLuint shader, const char* path) {
 }  // namespace
 
 GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path) {
+    return LoadShaders(vertex_file_path, fragment_file_path, ogl::Defines());
+}
+
+GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path, const ogl::Defines& defines) {
     GLuint VertexShaderID = glCreateShader(GL_VERTEX_SHADER);
     GLuint FragmentShaderID = glCreateShader(GL_FRAGMENT_SHADER);
-    bool compiled = compileFile(VertexShaderID, vertex_file_path);
-    compiled = compileFile(FragmentShaderID, fragment_file_path) && compiled;  // report both files
+    bool compiled = compileFile(VertexShaderID, vertex_file_path, defines);
+    compiled = compileFile(FragmentShaderID, fragment_file_path, defines) && compiled;  // report both files
     if (!compiled) {
         glDeleteShader(VertexShaderID);
         glDeleteShader(FragmentShaderID);

@@ -84,6 +84,56 @@ TEST_F(ShaderTest, LinkErrorGivesZeroAndNamesBothFiles) {
     EXPECT_EQ(current, 0);
 }
 
+TEST_F(ShaderTest, DefinesPickTheCodeAndErrorsKeepTheFilesLineNumbers) {
+    // Line 4 is only compiled when BROKEN is 1; the error must still name line 4.
+    write("pick.fragmentshader",
+          "#version 330 core\nout vec3 color;\n#if BROKEN\nthis is not glsl;\n"
+          "#endif\nvoid main(){ color = vec3(COLOR); }\n");
+    ::testing::internal::CaptureStderr();
+    ::testing::internal::CaptureStdout();
+    GLuint good = LoadShaders("good.vertexshader", "pick.fragmentshader", {{"BROKEN", 0}, {"COLOR", 1}});
+    GLuint bad = LoadShaders("good.vertexshader", "pick.fragmentshader", {{"BROKEN", 1}, {"COLOR", 1}});
+    std::string out = ::testing::internal::GetCapturedStdout();
+    std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(good, 0u) << err;
+    EXPECT_EQ(bad, 0u);
+    EXPECT_NE(err.find("pick.fragmentshader:4:"), std::string::npos) << err;
+    EXPECT_NE(out.find("pick.fragmentshader (BROKEN 1, COLOR 1)"), std::string::npos) << out;
+    glDeleteProgram(good);
+}
+
+TEST_F(ShaderTest, VariantsAreBuiltOncePerSetOfDefines) {
+    write("v.fragmentshader", "#version 330 core\nout vec3 color;\nvoid main(){ color = vec3(SHADE); }\n");
+    ogl::ShaderVariants variants("good.vertexshader", "v.fragmentshader");
+    ::testing::internal::CaptureStdout();
+    GLuint a = variants.get({{"SHADE", 0}});
+    GLuint b = variants.get({{"SHADE", 1}});
+    GLuint again = variants.get({{"SHADE", 0}});
+    std::string out = ::testing::internal::GetCapturedStdout();
+    EXPECT_NE(a, 0u);
+    EXPECT_NE(b, 0u);
+    EXPECT_NE(a, b);
+    EXPECT_EQ(again, a);
+    EXPECT_EQ(variants.built(), 2u);
+    size_t compiles = 0;
+    for (size_t at = out.find("v.fragmentshader"); at != std::string::npos; at = out.find("v.fragmentshader", at + 1))
+        ++compiles;
+    EXPECT_EQ(compiles, 2u) << out;
+    variants.deleteAll();
+    EXPECT_FALSE(glIsProgram(a));
+    EXPECT_FALSE(glIsProgram(b));
+    EXPECT_EQ(variants.built(), 0u);
+}
+
+TEST(ShaderDefines, GoAfterVersionWithALineDirective) {
+    EXPECT_EQ(ogl::insertDefines("#version 330 core\nvoid main(){}\n", {{"A", 1}, {"B", 2}}),
+              "#version 330 core\n#define A 1\n#define B 2\n#line 2\nvoid main(){}\n");
+    EXPECT_EQ(ogl::insertDefines("// c\n\n#version 330 core\nx\n", {{"A", 1}}),
+              "// c\n\n#version 330 core\n#define A 1\n#line 4\nx\n");
+    EXPECT_EQ(ogl::insertDefines("void main(){}\n", {{"A", 1}}), "#define A 1\n#line 1\nvoid main(){}\n");
+    EXPECT_EQ(ogl::insertDefines("#version 330 core\nx\n", {}), "#version 330 core\nx\n");
+}
+
 TEST(ShaderLog, MesaNvidiaAndAmdLinesGetTheFileAndLine) {
     std::string out = ogl::annotateShaderLog("f.glsl",
                                              "0:12(5): error: syntax error, unexpected '}'\n"
