@@ -5,6 +5,6 @@ target_include_directories(ogl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE
 target_include_directories(ogl_common SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_compile_options(ogl_common PRIVATE ${OGL_WARNINGS})
 target_link_libraries(ogl_common PUBLIC
-  GLEW::GLEW OpenGL::GL OpenGL::EGL glfw glm::glm PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+  GLEW::GLEW OpenGL::GL OpenGL::EGL glfw glm::glm PkgConfig::OSMESA PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 # glXGetProcAddressARB in context_osmesa.cpp must reach libGLEW from the executable.
 target_link_options(ogl_common INTERFACE "LINKER:--export-dynamic-symbol=glXGetProcAddressARB")

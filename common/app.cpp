@@ -84,7 +84,8 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
         return;
     }
     framesWanted_ = options_.frames > 0 ? options_.frames : options_.benchmark ? kBenchmarkFrames : (window ? 0 : 1);
-    if (options_.benchmark || options_.stats) passes_.enable();
+    uiShown_ = options_.ui == 1 || (options_.ui == -1 && window);
+    if (options_.benchmark || options_.stats || uiShown_) passes_.enable(true);
     realClock_ = window && !options_.dtGiven;
 
     resetGLErrorCount();
@@ -179,7 +180,10 @@ void App::printBenchmark() const {
 }
 
 App::~App() {
-    if (context_) passes_.collect(true);  // deletes the timer queries while the context lives
+    if (context_) {
+        overlay_.shutdown();
+        passes_.collect(true);  // deletes the timer queries while the context lives
+    }
     context_.reset();
     if (g_current == this) g_current = nullptr;
 }
@@ -215,6 +219,45 @@ double App::knobNumber(const std::string& name) const {
 }
 
 bool App::knobOn(const std::string& name) const { return knob(name) == "on"; }
+
+bool App::changed(const std::string& name) const { return frameIndex_ == 0 || changedKnobs_.count(name) > 0; }
+
+bool App::changed(std::initializer_list<const char*> names) const {
+    for (const char* n : names)
+        if (changed(n)) return true;
+    return false;
+}
+
+bool App::set(const std::string& name, const std::string& value, std::string* error) {
+    for (const Knob& k : knobs_) {
+        if (k.name != name) continue;
+        std::string why = checkKnobValue(k, value);
+        if (!why.empty()) {
+            if (error) *error = "--" + name + " " + why;
+            return false;
+        }
+        pendingSets_.emplace_back(name, value);
+        return true;
+    }
+    if (error) *error = "no knob named '" + name + "'";
+    return false;
+}
+
+// At a frame's start: the --set changes due now, then those asked for since the last frame, in
+// order. A knob is "changed" when its value differs from the last frame's.
+void App::applyKnobChanges() {
+    changedKnobs_.clear();
+    std::map<std::string, std::string> before = options_.knobs;
+    for (const ScheduledSet& s : options_.sets)
+        if (s.frame == frameIndex_) options_.knobs[s.name] = s.value;
+    for (const auto& [name, value] : pendingSets_) options_.knobs[name] = value;
+    pendingSets_.clear();
+    for (const auto& [name, value] : options_.knobs)
+        if (before[name] != value) {
+            changedKnobs_.insert(name);
+            if (options_.verbose) std::printf("%s: frame %d: --%s %s\n", name_.c_str(), frameIndex_, name.c_str(), value.c_str());
+        }
+}
 
 glm::vec3 App::knobVec3(const std::string& name) const {
     std::vector<double> v;
@@ -264,8 +307,9 @@ static std::string liveGLObjects(const std::vector<unsigned int>& ownFramebuffer
     return report;
 }
 
-int App::exitCode() const {
+int App::exitCode() {
     if (exitCode_ != 0 || !context_) return exitCode_;
+    overlay_.shutdown();  // the App's own objects go before the check for the lesson's
     checkGLErrors();  // errors in the lesson's clean-up count too
     // Every GL object the lesson made must be deleted by the time it returns.
     std::vector<unsigned int> ownFramebuffers, ownRenderbuffers;
@@ -288,8 +332,15 @@ bool App::frame() {
     if (stop_) return false;
     if (!waitUntilDrawable()) return false;
     ++frameIndex_;
+    applyKnobChanges();
     setGLErrorFrame(frameIndex_);
     passes_.beginFrame(frameIndex_);
+    double now = clockSeconds();
+    if (frameIndex_ > 0) {
+        recentFrameMs_.push_back((now - lastFrameStart_) * 1000.0);
+        if (recentFrameMs_.size() > 300) recentFrameMs_.erase(recentFrameMs_.begin());
+    }
+    lastFrameStart_ = now;
     if (options_.stats) printStats(false);
     double t = realClock_ ? clockSeconds() - clockStart_ : frameIndex_ * options_.dt;
     deltaTime_ = frameIndex_ == 0 ? options_.dt : t - time_;
@@ -355,12 +406,18 @@ void App::removeEndOfFrame(int id) {
 void App::endFrame() {
     passes_.end();  // a pass left open by the last statement of the loop
     for (size_t i = 0; i < endOfFrame_.size(); ++i) endOfFrame_[i].second();
+    if (uiShown_) drawOverlay();
+    shownValues_.clear();
     checkGLErrors();
     bool last = (framesWanted_ > 0 && frameIndex_ + 1 >= framesWanted_) || context_->closeRequested();
     if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F12)) {
         saveScreenshot(name_ + "-" + std::to_string(frameIndex_) + ".png");  // in the working folder
     }
     if (last && !options_.screenshot.empty()) saveScreenshot(options_.screenshot);
+    if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F1)) {
+        uiShown_ = !uiShown_;
+        passes_.enable(uiShown_ || options_.stats || options_.benchmark);
+    }
     context_->present();
     if (options_.benchmark) {
         glFinish();  // the frame's time includes the GPU's work
@@ -375,7 +432,27 @@ void App::endFrame() {
     }
 }
 
+// The overlay's pass, at the very end of the frame: made the first time it is shown.
+void App::drawOverlay() {
+    if (!overlay_.ready()) {
+        std::string error;
+        if (!overlay_.init(context_->nativeWindow(), error)) {
+            std::fprintf(stderr, "%s: no overlay: %s\n", name_.c_str(), error.c_str());
+            uiShown_ = false;
+            return;
+        }
+    }
+    auto pass = this->pass("ui");
+    glBindFramebuffer(GL_FRAMEBUFFER, context_->screenFramebuffer());
+    overlay_.draw(*this, width(), height(), deltaTime_, options_.verbose);
+}
+
+void App::showValue(const std::string& label, const std::string& text) {
+    if (uiShown_) shownValues_.emplace_back(label, text);
+}
+
 void App::finish() {
+    overlay_.shutdown();
     passes_.collect(true);
     if (options_.stats) printStats(true);
     if (options_.benchmark) printBenchmark();

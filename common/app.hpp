@@ -4,13 +4,16 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "args.hpp"
+#include "overlay.hpp"
 #include "passes.hpp"
 
 // Each lesson target defines OGL_LESSON_DIR (its source folder, the last place files are
@@ -62,17 +65,41 @@ public:
     // --stats/--benchmark, free otherwise). Open only the passes the scene needs.
     Pass pass(const char* name) { return Pass(&passes_, name); }
 
-    // A lesson knob by name: its text, as a number, or whether a Flag is on.
+    // A lesson knob by name, as it is this frame: its text, as a number, or whether a Flag is on.
     const std::string& knob(const std::string& name) const;
     double knobNumber(const std::string& name) const;
     bool knobOn(const std::string& name) const;
     glm::vec3 knobVec3(const std::string& name) const;  // a Knob::vec3
+    // True on the first frame, and on the frame a change of the knob took effect: the one place a
+    // lesson rebuilds what the knob's value made (`if (app.changed("shadow-size")) ...`).
+    bool changed(const std::string& name) const;
+    bool changed(std::initializer_list<const char*> names) const;
+    // Changes a knob from the next frame on, whoever asks (the overlay, --set): false, with the
+    // reason in `error`, for a value the knob does not allow.
+    bool set(const std::string& name, const std::string& value, std::string* error = nullptr);
+    const std::vector<Knob>& knobs() const { return knobs_; }
 
     // Prints "<lesson>: message" and makes the exit status 1; returns 1 for `return app.fail(...)`.
     int fail(const std::string& message);
     // 0 when everything went well (including --help), 2 for bad flags, 1 for anything else.
-    int exitCode() const;
+    // Call it after the lesson's clean-up: it also fails on GL objects the lesson left alive.
+    int exitCode();
     const std::string& name() const { return name_; }
+    const std::string& title() const { return title_; }
+
+    // The overlay (F1, --ui): whether it is shown, and whether it has the mouse or the keyboard
+    // this frame (then the camera leaves them alone).
+    bool uiShown() const { return uiShown_; }
+    bool uiWantsMouse() const { return uiShown_ && overlay_.wantsMouse(); }
+    bool uiWantsKeyboard() const { return uiShown_ && overlay_.wantsKeyboard(); }
+    bool uiCovers(double x, double y) const { return uiShown_ && overlay_.covers(x, y); }
+    // A value the lesson shows in the overlay this frame (lesson 17's quaternion); nothing when
+    // the overlay is hidden.
+    void showValue(const std::string& label, const std::string& text);
+    const std::vector<std::pair<std::string, std::string>>& shownValues() const { return shownValues_; }
+    // The last few hundred frames' wall times (ms), oldest first, and the passes' times.
+    const std::vector<double>& recentFrameMs() const { return recentFrameMs_; }
+    const PassTimer& passTimer() const { return passes_; }
     bool hasKnob(const std::string& name) const { return options_.knobs.count(name) > 0; }
 
     // The App of this process, for the text's global helpers (computeMatricesFromInputs).
@@ -85,6 +112,8 @@ public:
 
 private:
     void endFrame();
+    void drawOverlay();
+    void applyKnobChanges();
     bool waitUntilDrawable();
     void finish();
     bool saveScreenshot(const std::string& path);
@@ -101,12 +130,19 @@ private:
     double frameStart_ = 0;
     int nextStatsFrame_ = 0;
     std::unique_ptr<Context> context_;
+    Overlay overlay_;
+    bool uiShown_ = false;
+    std::vector<std::pair<std::string, std::string>> shownValues_;
+    std::vector<double> recentFrameMs_;
+    double lastFrameStart_ = 0;
     int exitCode_ = 0;
     int frameIndex_ = -1;
     int framesWanted_ = 0;  // 0: until closed
     bool stop_ = false;
     bool realClock_ = false;
     bool sizeChanged_ = false;
+    std::vector<std::pair<std::string, std::string>> pendingSets_;  // set() since the last frame started
+    std::set<std::string> changedKnobs_;                           // changed at this frame's start
     int frameWidth_ = 0, frameHeight_ = 0;
     double time_ = 0, deltaTime_ = 0, clockStart_ = 0;
 };

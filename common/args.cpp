@@ -15,57 +15,13 @@ const char* backendName(Backend b) {
     return "?";
 }
 
-Knob Knob::flag(std::string name, std::string help) {
-    Knob k;
-    k.kind = Kind::Flag;
-    k.name = std::move(name);
-    k.defaultValue = "off";
-    k.help = std::move(help);
-    return k;
-}
+// ---------------------------------------------------------------------------------------------
+// Numbers.
 
-Knob Knob::choice(std::string name, std::string def, std::string help, std::vector<std::string> choices) {
-    Knob k;
-    k.kind = Kind::Choice;
-    k.name = std::move(name);
-    k.defaultValue = std::move(def);
-    k.help = std::move(help);
-    k.choices = std::move(choices);
-    return k;
-}
-
-static std::string formatNumber(double v) {
+std::string formatNumber(double v) {
     std::ostringstream s;
     s << v;
     return s.str();
-}
-
-Knob Knob::number(std::string name, double def, std::string help, double min, double max) {
-    Knob k;
-    k.kind = Kind::Number;
-    k.name = std::move(name);
-    k.defaultValue = formatNumber(def);
-    k.help = std::move(help);
-    k.min = min;
-    k.max = max;
-    return k;
-}
-
-Knob Knob::text(std::string name, std::string def, std::string help, std::function<bool(const std::string&)> valid) {
-    Knob k;
-    k.valid = std::move(valid);
-    k.kind = Kind::Text;
-    k.name = std::move(name);
-    k.defaultValue = std::move(def);
-    k.help = std::move(help);
-    return k;
-}
-
-Knob Knob::vec3(std::string name, std::string def, std::string help) {
-    return text(std::move(name), std::move(def), std::move(help) + ", as x,y,z", [](const std::string& v) {
-        std::vector<double> xyz;
-        return parseNumberList(v, xyz, 3);
-    });
 }
 
 bool parseNumber(const std::string& s, double& out) {
@@ -97,211 +53,312 @@ bool parseNumberList(const std::string& s, std::vector<double>& out, size_t expe
     return expectCount == 0 || out.size() == expectCount;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Knobs: declarations and the one check of a value, for the command line, --set and the overlay.
+
+static Knob makeKnob(Knob::Kind kind, std::string name, std::string def, std::string help) {
+    Knob k;
+    k.kind = kind;
+    k.name = std::move(name);
+    k.defaultValue = std::move(def);
+    k.help = std::move(help);
+    return k;
+}
+
+Knob Knob::flag(std::string name, std::string help) {
+    return makeKnob(Kind::Flag, std::move(name), "off", std::move(help));
+}
+
+Knob Knob::choice(std::string name, std::string def, std::string help, std::vector<std::string> choices) {
+    Knob k = makeKnob(Kind::Choice, std::move(name), std::move(def), std::move(help));
+    k.choices = std::move(choices);
+    return k;
+}
+
+Knob Knob::number(std::string name, double def, std::string help, double min, double max) {
+    Knob k = makeKnob(Kind::Number, std::move(name), formatNumber(def), std::move(help));
+    k.min = min;
+    k.max = max;
+    return k;
+}
+
+Knob Knob::integer(std::string name, long long def, std::string help, long long min, long long max) {
+    Knob k = number(std::move(name), double(def), std::move(help), double(min), double(max));
+    k.whole = true;
+    return k;
+}
+
+Knob Knob::text(std::string name, std::string def, std::string help, std::function<bool(const std::string&)> valid) {
+    Knob k = makeKnob(Kind::Text, std::move(name), std::move(def), std::move(help));
+    k.valid = std::move(valid);
+    return k;
+}
+
+Knob Knob::vec3(std::string name, std::string def, std::string help, double min, double max) {
+    Knob k = makeKnob(Kind::Vec3, std::move(name), std::move(def), std::move(help) + ", as x,y,z");
+    k.min = min;
+    k.max = max;
+    return k;
+}
+
+static std::string choiceList(const Knob& k) {
+    std::string list;
+    for (const std::string& c : k.choices) list += (list.empty() ? "" : "|") + c;
+    return list;
+}
+
+std::string checkKnobValue(const Knob& k, const std::string& v) {
+    double d = 0;
+    std::vector<double> xyz;
+    switch (k.kind) {
+        case Knob::Kind::Flag:
+            if (v != "on" && v != "off") return "expects on or off, got '" + v + "'";
+            return "";
+        case Knob::Kind::Choice:
+            for (const std::string& c : k.choices)
+                if (c == v) return "";
+            return "expects " + choiceList(k) + ", got '" + v + "'";
+        case Knob::Kind::Number:
+            if (!parseNumber(v, d) || d < k.min || d > k.max || (k.whole && d != std::floor(d)))
+                return std::string("expects ") + (k.whole ? "a whole number" : "a number") + " from " +
+                       formatNumber(k.min) + " to " + formatNumber(k.max) + ", got '" + v + "'";
+            return "";
+        case Knob::Kind::Vec3:
+            if (!parseNumberList(v, xyz, 3)) return "expects x,y,z, got '" + v + "'";
+            if (k.min < k.max)
+                for (double c : xyz)
+                    if (c < k.min || c > k.max)
+                        return "expects x,y,z each from " + formatNumber(k.min) + " to " + formatNumber(k.max) +
+                               ", got '" + v + "'";
+            return "";
+        case Knob::Kind::Text:
+            if (k.valid && !k.valid(v)) return "expects " + k.help + ", got '" + v + "'";
+            return "";
+    }
+    return "";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The command line.
+
 namespace {
 
-struct Parser {
-    const std::vector<std::string>& args;
-    size_t i = 0;
-    std::string error;
-
-    // The value of the flag at args[i]: "--x=v" or "--x v".
-    bool value(const std::string& flag, const std::string& inlineValue, bool hasInline, std::string& out) {
-        if (hasInline) {
-            out = inlineValue;
-            return true;
-        }
-        if (i + 1 >= args.size()) {
-            error = flag + " needs a value";
-            return false;
-        }
-        out = args[++i];
-        return true;
-    }
+// One argument being read: "--name", "--name=value" or "--name value".
+struct Arg {
+    std::string name, value;
+    bool hasValue = false;
 };
 
-bool intInRange(const std::string& flag, const std::string& v, long long lo, long long hi, long long& out,
-                std::string& error) {
-    if (!parseInt(v, out) || out < lo || out > hi) {
-        error = flag + " expects a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                ", got '" + v + "'";
-        return false;
+class Parser {
+public:
+    Parser(const std::vector<std::string>& args, const std::vector<Knob>& knobs, Options& o)
+        : args_(args), knobs_(knobs), o_(o) {}
+
+    // False with a one-line error at the first bad argument.
+    bool run(std::string& error) {
+        for (i_ = 0; i_ < args_.size(); ++i_) {
+            Arg a;
+            if (!split(args_[i_], a, error)) return false;
+            bool known = false;
+            if (!sharedFlag(a, known, error)) return false;
+            if (!known && !knobFlag(a, error)) return false;
+        }
+        return crossChecks(error);
     }
-    return true;
-}
+
+private:
+    bool split(const std::string& arg, Arg& a, std::string& error) const {
+        if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
+            error = "unexpected argument '" + arg + "'";
+            return false;
+        }
+        size_t eq = arg.find('=');
+        a.name = arg.substr(0, eq);
+        if (eq != std::string::npos) a.value = arg.substr(eq + 1), a.hasValue = true;
+        return true;
+    }
+
+    // The flag's value: after '=' or the next argument.
+    bool value(Arg& a, std::string& error) {
+        if (a.hasValue) return true;
+        if (i_ + 1 >= args_.size()) {
+            error = a.name + " needs a value";
+            return false;
+        }
+        a.value = args_[++i_];
+        return a.hasValue = true;
+    }
+
+    static bool noValue(const Arg& a, std::string& error) {
+        if (a.hasValue) error = a.name + " takes no value";
+        return !a.hasValue;
+    }
+
+    static bool wholeNumber(const Arg& a, long long lo, long long hi, long long& out, std::string& error) {
+        if (!parseInt(a.value, out) || out < lo || out > hi) {
+            error = a.name + " expects a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                    ", got '" + a.value + "'";
+            return false;
+        }
+        return true;
+    }
+
+    static bool onOff(const Arg& a, int& out, std::string& error) {
+        if (a.value != "on" && a.value != "off") {
+            error = a.name + " expects on or off, got '" + a.value + "'";
+            return false;
+        }
+        out = a.value == "on" ? 1 : 0;
+        return true;
+    }
+
+    // The flags every lesson takes (DESIGN §4). `known` says whether `a` is one of them.
+    bool sharedFlag(Arg& a, bool& known, std::string& error) {
+        known = true;
+        long long n = 0;
+        const std::string& f = a.name;
+        if (f == "--help" || f == "--verbose" || f == "--benchmark" || f == "--stats" || f == "--gpu" ||
+            f == "--software") {
+            if (!noValue(a, error)) return false;
+            bool& target = f == "--help" ? o_.help : f == "--verbose" ? o_.verbose : f == "--benchmark" ? o_.benchmark
+                           : f == "--stats" ? o_.stats : f == "--gpu" ? o_.gpu : o_.software;
+            target = true;
+            return true;
+        }
+        static const char* const withValue[] = {"--warmup", "--backend", "--size", "--frames", "--dt", "--msaa",
+                                                 "--vsync", "--ui", "--screenshot", "--assets", "--seed", "--set"};
+        bool takesValue = false;
+        for (const char* w : withValue) takesValue |= f == w;
+        if (!takesValue) return known = false, true;
+        if (!value(a, error)) return false;
+        const std::string& v = a.value;
+        if (f == "--warmup") return wholeNumber(a, 0, 100000000, n, error) && (o_.warmup = int(n), true);
+        if (f == "--frames") return wholeNumber(a, 1, 100000000, n, error) && (o_.frames = int(n), true);
+        if (f == "--msaa") return wholeNumber(a, 0, 32, n, error) && (o_.msaa = int(n), true);
+        if (f == "--seed") return wholeNumber(a, 0, 4294967295LL, n, error) && (o_.seed = uint32_t(n), true);
+        if (f == "--vsync") return onOff(a, o_.vsync, error);
+        if (f == "--ui") return onOff(a, o_.ui, error);
+        if (f == "--backend") return backend(v, error);
+        if (f == "--size") return size(v, error);
+        if (f == "--dt") return dt(v, error);
+        if (f == "--set") return set(v, error);
+        std::string& path = f == "--screenshot" ? o_.screenshot : o_.assets;
+        path = v;
+        if (path.empty()) error = f == "--screenshot" ? "--screenshot needs a file name" : "--assets needs a folder";
+        return !path.empty();
+    }
+
+    bool backend(const std::string& v, std::string& error) {
+        if (v == "window") o_.backend = Backend::Window;
+        else if (v == "egl") o_.backend = Backend::Egl;
+        else if (v == "osmesa") o_.backend = Backend::OSMesa;
+        else return error = "--backend expects window, egl or osmesa, got '" + v + "'", false;
+        return true;
+    }
+
+    bool size(const std::string& v, std::string& error) {
+        size_t x = v.find('x');
+        long long w = 0, h = 0;
+        if (x == std::string::npos || !parseInt(v.substr(0, x), w) || !parseInt(v.substr(x + 1), h) || w < 1 ||
+            h < 1 || w > 16384 || h > 16384)
+            return error = "--size expects WxH with each side from 1 to 16384, got '" + v + "'", false;
+        o_.width = int(w);
+        o_.height = int(h);
+        return true;
+    }
+
+    bool dt(const std::string& v, std::string& error) {
+        double d;
+        if (!parseNumber(v, d) || d < 0 || d > 3600) return error = "--dt expects seconds from 0 to 3600, got '" + v + "'", false;
+        o_.dt = d;
+        o_.dtGiven = true;
+        return true;
+    }
+
+    // --set NAME=VALUE@FRAME: a knob of this lesson, a value it allows, a frame number.
+    bool set(const std::string& v, std::string& error) {
+        size_t eq = v.find('='), at = v.rfind('@');
+        long long frame = 0;
+        if (eq == std::string::npos || at == std::string::npos || at < eq || !parseInt(v.substr(at + 1), frame) ||
+            frame < 0 || frame > 100000000)
+            return error = "--set expects NAME=VALUE@FRAME, got '" + v + "'", false;
+        ScheduledSet s{v.substr(0, eq), v.substr(eq + 1, at - eq - 1), int(frame)};
+        const Knob* k = knob(s.name);
+        if (!k) return error = "--set " + v + ": this lesson has no knob '" + s.name + "'", false;
+        if (k->kind == Knob::Kind::Flag && s.value.empty()) s.value = "on";
+        std::string why = checkKnobValue(*k, s.value);
+        if (!why.empty()) return error = "--set " + v + ": --" + s.name + " " + why, false;
+        o_.sets.push_back(s);
+        return true;
+    }
+
+    const Knob* knob(const std::string& name) const {
+        for (const Knob& k : knobs_)
+            if (k.name == name) return &k;
+        return nullptr;
+    }
+
+    // --name [value] of one of the lesson's knobs.
+    bool knobFlag(Arg& a, std::string& error) {
+        const Knob* k = a.name.size() > 2 ? knob(a.name.substr(2)) : nullptr;
+        if (!k) return error = "unknown flag '" + a.name + "'", false;
+        if (k->kind == Knob::Kind::Flag) {
+            if (!noValue(a, error)) return false;
+            a.value = "on";
+        } else if (!value(a, error)) {
+            return false;
+        }
+        std::string why = checkKnobValue(*k, a.value);
+        if (!why.empty()) return error = a.name + " " + why, false;
+        o_.knobs[k->name] = a.value;
+        return true;
+    }
+
+    bool crossChecks(std::string& error) const {
+        if (o_.gpu && o_.software) return error = "--gpu and --software exclude each other", false;
+        int frames = o_.frames > 0 ? o_.frames : kBenchmarkFrames;
+        if (o_.benchmark && o_.warmup >= frames)
+            return error = "--warmup " + std::to_string(o_.warmup) + " leaves none of the " + std::to_string(frames) +
+                           " frames to time",
+                   false;
+        if (o_.gpu && o_.backend == Backend::OSMesa)
+            return error = "--gpu needs --backend egl or window (OSMesa always renders in software)", false;
+        return true;
+    }
+
+    const std::vector<std::string>& args_;
+    const std::vector<Knob>& knobs_;
+    Options& o_;
+    size_t i_ = 0;
+};
 
 }  // namespace
 
 ParseResult parseArgs(const std::vector<std::string>& args, const std::vector<Knob>& knobs, bool haveDisplay) {
     ParseResult r;
-    Options& o = r.options;
-    o.backend = haveDisplay ? Backend::Window : Backend::Egl;
-    for (const Knob& k : knobs) o.knobs[k.name] = k.defaultValue;
-
-    Parser p{args, 0, {}};
-    std::string& error = p.error;
-    for (; p.i < args.size(); ++p.i) {
-        std::string arg = args[p.i];
-        if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
-            r.error = "unexpected argument '" + arg + "'";
-            return r;
-        }
-        std::string inlineValue;
-        bool hasInline = false;
-        size_t eq = arg.find('=');
-        if (eq != std::string::npos) {
-            inlineValue = arg.substr(eq + 1);
-            arg = arg.substr(0, eq);
-            hasInline = true;
-        }
-        auto noValue = [&]() {
-            if (hasInline) error = arg + " takes no value";
-            return !hasInline;
-        };
-        std::string v;
-        long long n = 0;
-        bool ok = true;
-        if (arg == "--help") {
-            ok = noValue();
-            o.help = true;
-        } else if (arg == "--verbose") {
-            ok = noValue();
-            o.verbose = true;
-        } else if (arg == "--benchmark") {
-            ok = noValue();
-            o.benchmark = true;
-        } else if (arg == "--stats") {
-            ok = noValue();
-            o.stats = true;
-        } else if (arg == "--warmup") {
-            ok = p.value(arg, inlineValue, hasInline, v) && intInRange(arg, v, 0, 100000000, n, error);
-            if (ok) o.warmup = int(n);
-        } else if (arg == "--gpu") {
-            ok = noValue();
-            o.gpu = true;
-        } else if (arg == "--software") {
-            ok = noValue();
-            o.software = true;
-        } else if (arg == "--backend") {
-            ok = p.value(arg, inlineValue, hasInline, v);
-            if (ok) {
-                if (v == "window") o.backend = Backend::Window;
-                else if (v == "egl") o.backend = Backend::Egl;
-                else if (v == "osmesa") o.backend = Backend::OSMesa;
-                else {
-                    error = "--backend expects window, egl or osmesa, got '" + v + "'";
-                    ok = false;
-                }
-            }
-        } else if (arg == "--size") {
-            ok = p.value(arg, inlineValue, hasInline, v);
-            if (ok) {
-                size_t x = v.find('x');
-                long long w = 0, h = 0;
-                if (x == std::string::npos || !parseInt(v.substr(0, x), w) || !parseInt(v.substr(x + 1), h) ||
-                    w < 1 || h < 1 || w > 16384 || h > 16384) {
-                    error = "--size expects WxH with each side from 1 to 16384, got '" + v + "'";
-                    ok = false;
-                } else {
-                    o.width = int(w);
-                    o.height = int(h);
-                }
-            }
-        } else if (arg == "--frames") {
-            ok = p.value(arg, inlineValue, hasInline, v) && intInRange(arg, v, 1, 100000000, n, error);
-            if (ok) o.frames = int(n);
-        } else if (arg == "--dt") {
-            ok = p.value(arg, inlineValue, hasInline, v);
-            double d;
-            if (ok && (!parseNumber(v, d) || d < 0 || d > 3600)) {
-                error = "--dt expects seconds from 0 to 3600, got '" + v + "'";
-                ok = false;
-            } else if (ok) {
-                o.dt = d;
-                o.dtGiven = true;
-            }
-        } else if (arg == "--msaa") {
-            ok = p.value(arg, inlineValue, hasInline, v) && intInRange(arg, v, 0, 32, n, error);
-            if (ok) o.msaa = int(n);
-        } else if (arg == "--vsync") {
-            ok = p.value(arg, inlineValue, hasInline, v);
-            if (ok && v != "on" && v != "off") {
-                error = "--vsync expects on or off, got '" + v + "'";
-                ok = false;
-            }
-            if (ok) o.vsync = v == "on" ? 1 : 0;
-        } else if (arg == "--screenshot") {
-            ok = p.value(arg, inlineValue, hasInline, o.screenshot);
-            if (ok && o.screenshot.empty()) {
-                error = "--screenshot needs a file name";
-                ok = false;
-            }
-        } else if (arg == "--assets") {
-            ok = p.value(arg, inlineValue, hasInline, o.assets);
-            if (ok && o.assets.empty()) {
-                error = "--assets needs a folder";
-                ok = false;
-            }
-        } else if (arg == "--seed") {
-            ok = p.value(arg, inlineValue, hasInline, v) && intInRange(arg, v, 0, 4294967295LL, n, error);
-            if (ok) o.seed = uint32_t(n);
-        } else {
-            const Knob* knob = nullptr;
-            for (const Knob& k : knobs)
-                if ("--" + k.name == arg) knob = &k;
-            if (!knob) {
-                r.error = "unknown flag '" + arg + "'";
-                return r;
-            }
-            if (knob->kind == Knob::Kind::Flag) {
-                ok = noValue();
-                v = "on";
-            } else {
-                ok = p.value(arg, inlineValue, hasInline, v);
-            }
-            if (ok && knob->kind == Knob::Kind::Choice) {
-                bool found = false;
-                std::string list;
-                for (const std::string& c : knob->choices) {
-                    found |= (c == v);
-                    list += (list.empty() ? "" : "|") + c;
-                }
-                if (!found) {
-                    error = arg + " expects " + list + ", got '" + v + "'";
-                    ok = false;
-                }
-            } else if (ok && knob->kind == Knob::Kind::Number) {
-                double d;
-                if (!parseNumber(v, d) || d < knob->min || d > knob->max) {
-                    error = arg + " expects a number from " + formatNumber(knob->min) + " to " +
-                            formatNumber(knob->max) + ", got '" + v + "'";
-                    ok = false;
-                }
-            } else if (ok && knob->kind == Knob::Kind::Text && knob->valid && !knob->valid(v)) {
-                error = arg + " expects " + knob->help + ", got '" + v + "'";
-                ok = false;
-            }
-            if (ok) o.knobs[knob->name] = v;
-        }
-        if (!ok) {
-            r.error = error;
-            return r;
-        }
-    }
-    if (o.gpu && o.software) {
-        r.error = "--gpu and --software exclude each other";
-        return r;
-    }
-    if (o.benchmark && o.warmup >= (o.frames > 0 ? o.frames : kBenchmarkFrames)) {
-        r.error = "--warmup " + std::to_string(o.warmup) + " leaves none of the " +
-                  std::to_string(o.frames > 0 ? o.frames : kBenchmarkFrames) + " frames to time";
-        return r;
-    }
-    if (o.gpu && o.backend == Backend::OSMesa) {
-        r.error = "--gpu needs --backend egl or window (OSMesa always renders in software)";
-        return r;
-    }
-    r.ok = true;
+    r.options.backend = haveDisplay ? Backend::Window : Backend::Egl;
+    for (const Knob& k : knobs) r.options.knobs[k.name] = k.defaultValue;
+    Parser parser(args, knobs, r.options);
+    r.ok = parser.run(r.error);
     return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// --help.
+
+static std::string knobUsage(const Knob& k, std::string& flag) {
+    switch (k.kind) {
+        case Knob::Kind::Flag: flag = "--" + k.name; return k.help;
+        case Knob::Kind::Choice:
+            flag = "--" + k.name + " " + choiceList(k);
+            return k.help + " (default " + k.defaultValue + ")";
+        case Knob::Kind::Number:
+            flag = "--" + k.name + (k.whole ? " N" : " X");
+            return k.help + " (" + formatNumber(k.min) + " to " + formatNumber(k.max) + ", default " + k.defaultValue + ")";
+        case Knob::Kind::Vec3: flag = "--" + k.name + " X,Y,Z"; return k.help + " (default " + k.defaultValue + ")";
+        case Knob::Kind::Text: flag = "--" + k.name + " V"; return k.help + " (default " + k.defaultValue + ")";
+    }
+    return k.help;
 }
 
 std::string usage(const std::string& program, const std::string& title, const std::vector<Knob>& knobs) {
@@ -313,22 +370,11 @@ std::string usage(const std::string& program, const std::string& title, const st
         s << ' ' << help << '\n';
     };
     if (!knobs.empty()) {
-        s << "lesson flags:\n";
+        s << "lesson flags (each can change while the lesson runs: --set, or the overlay):\n";
         for (const Knob& k : knobs) {
-            switch (k.kind) {
-                case Knob::Kind::Flag: line("--" + k.name, k.help); break;
-                case Knob::Kind::Choice: {
-                    std::string list;
-                    for (const std::string& c : k.choices) list += (list.empty() ? "" : "|") + c;
-                    line("--" + k.name + " " + list, k.help + " (default " + k.defaultValue + ")");
-                    break;
-                }
-                case Knob::Kind::Number:
-                    line("--" + k.name + " X", k.help + " (" + formatNumber(k.min) + " to " + formatNumber(k.max) +
-                                                   ", default " + k.defaultValue + ")");
-                    break;
-                case Knob::Kind::Text: line("--" + k.name + " V", k.help + " (default " + k.defaultValue + ")"); break;
-            }
+            std::string flag;
+            std::string help = knobUsage(k, flag);
+            line(flag, help);
         }
         s << '\n';
     }
@@ -341,6 +387,8 @@ std::string usage(const std::string& program, const std::string& title, const st
     line("--dt S", "simulated seconds per frame (default 1/60; headless time is frame x dt)");
     line("--msaa N", "samples per pixel (default 4 in a window, 0 headless)");
     line("--vsync on|off", "window: wait for the display at each swap (default on, off with --benchmark)");
+    line("--ui on|off", "the overlay: title, frame times, passes, knobs (default on in a window; F1)");
+    line("--set NAME=VALUE@FRAME", "change a lesson flag at the start of that frame, as the overlay does");
     line("--screenshot F.png", "write the last frame as PNG (F12 in a window too)");
     line("--assets DIR", "load the lesson's files from DIR first");
     line("--seed N", "seed of every random number (default 1)");

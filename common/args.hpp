@@ -11,28 +11,41 @@ namespace ogl {
 enum class Backend { Window, Egl, OSMesa };
 const char* backendName(Backend b);
 
-// A lesson's own flag: `--name value` (or `--name` alone for a Flag).
+// A lesson's own setting: `--name value` (or `--name` alone for a Flag) on the command line,
+// `--set name=value@frame` while it runs, or a widget of the overlay. The declaration says all
+// of it: kind, default, help, and the values allowed.
 struct Knob {
-    enum class Kind { Flag, Choice, Number, Text };
+    enum class Kind { Flag, Choice, Number, Text, Vec3 };
     Kind kind = Kind::Flag;
     std::string name;
     std::string defaultValue;
     std::string help;
     std::vector<std::string> choices;  // Choice: the allowed values
-    double min = 0, max = 0;           // Number: inclusive range
+    double min = 0, max = 0;           // Number: inclusive range; Vec3: each component's, when min < max
+    bool whole = false;                // Number: whole numbers only
     std::function<bool(const std::string&)> valid;  // Text: checked while parsing, when set
 
-    static Knob flag(std::string name, std::string help);
+    static Knob flag(std::string name, std::string help);  // "on" or "off" (default off)
     static Knob choice(std::string name, std::string def, std::string help, std::vector<std::string> choices);
     static Knob number(std::string name, double def, std::string help, double min, double max);
-    // Free text (e.g. a list of numbers); `valid`, when given, rejects malformed values.
+    static Knob integer(std::string name, long long def, std::string help, long long min, long long max);
+    // Free text (e.g. a file name); `valid`, when given, rejects malformed values.
     static Knob text(std::string name, std::string def, std::string help,
                      std::function<bool(const std::string&)> valid = nullptr);
-    // Three numbers "x,y,z" (a position, a colour).
-    static Knob vec3(std::string name, std::string def, std::string help);
+    // Three numbers "x,y,z" (a position, a colour, angles), each within [min, max] when min < max.
+    static Knob vec3(std::string name, std::string def, std::string help, double min = 0, double max = 0);
 };
 
+// Empty when `value` is allowed for the knob, else why not ("expects a number from 0 to 10").
+std::string checkKnobValue(const Knob& knob, const std::string& value);
+
 constexpr int kBenchmarkFrames = 330;  // --benchmark without --frames
+
+// --set NAME=VALUE@FRAME: the knob takes the value at the start of that frame.
+struct ScheduledSet {
+    std::string name, value;
+    int frame = 0;
+};
 
 struct Options {
     Backend backend = Backend::Egl;
@@ -43,6 +56,7 @@ struct Options {
     bool dtGiven = false;
     int msaa = -1;           // -1: the default (4 in a window, 0 headless)
     int vsync = -1;          // window swap interval: -1 the default (on, off for --benchmark), 0 off, 1 on
+    int ui = -1;             // the overlay: -1 the default (shown in a window, hidden headless), 0 off, 1 on
     std::string screenshot;
     std::string assets;
     uint32_t seed = 1;
@@ -50,6 +64,7 @@ struct Options {
     bool benchmark = false, stats = false;
     int warmup = 30;  // --benchmark: frames not timed
     std::map<std::string, std::string> knobs;  // every knob, with its default when not given
+    std::vector<ScheduledSet> sets;             // in the order given
 };
 
 struct ParseResult {
@@ -67,5 +82,6 @@ bool parseNumber(const std::string& s, double& out);
 bool parseInt(const std::string& s, long long& out);
 // "1,2.5,-3" -> {1, 2.5, -3}; false on anything else or on a count other than expectCount (when > 0).
 bool parseNumberList(const std::string& s, std::vector<double>& out, size_t expectCount = 0);
+std::string formatNumber(double v);
 
 }  // namespace ogl

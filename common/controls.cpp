@@ -65,7 +65,7 @@ bool Controls::setPose(const std::string& xyzYawPitch) {
 }
 
 Knob cameraKnob() {
-    return Knob::text("camera", "0,0,5,180,0", "start pose x,y,z,yaw,pitch in degrees (yaw 180 looks toward -Z)",
+    return Knob::text("camera", "0,0,5,180,0", "the pose x,y,z,yaw,pitch in degrees (yaw 180 looks toward -Z)",
                       [](const std::string& v) { return Controls().setPose(v); });
 }
 
@@ -110,14 +110,38 @@ void onFocus(GLFWwindow* w, int focused) {
     if (g_nextFocus) g_nextFocus(w, focused);
 }
 
-void captureCursor(GLFWwindow* window) {
-    glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_DISABLED);
+bool g_captured = false;
+bool g_dragging = false;  // overlay shown: the right button went down outside it and is held
+
+void listen(GLFWwindow* window) {
     if (glfwRawMouseMotionSupported()) glfwSetInputMode(window, GLFW_RAW_MOUSE_MOTION, GLFW_TRUE);
     g_nextScroll = glfwSetScrollCallback(window, onScroll);
     g_nextEnter = glfwSetCursorEnterCallback(window, onCursorEnter);
     g_nextFocus = glfwSetWindowFocusCallback(window, onFocus);
     g_focused = glfwGetWindowAttrib(window, GLFW_FOCUSED) == GLFW_TRUE;
+}
+
+// The text's behaviour: the cursor disabled, every motion turns. While the overlay is shown the
+// cursor is free, and captured only for a right-button drag begun outside the overlay.
+void capture(GLFWwindow* window, bool captured) {
+    if (captured == g_captured) return;
+    g_captured = captured;
+    glfwSetInputMode(window, GLFW_CURSOR, captured ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
     g_settleFrames = kSettleFrames;
+}
+
+bool wantsTurning(GLFWwindow* window, const App& app) {
+    if (!app.uiShown()) return true;
+    bool held = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    if (!held) {
+        g_dragging = false;
+    } else if (!g_dragging) {
+        // A press where the overlay is (or while it has the mouse, a combo open) is the overlay's.
+        double x = 0, y = 0;
+        glfwGetCursorPos(window, &x, &y);
+        g_dragging = !app.uiWantsMouse() && !app.uiCovers(x, y);
+    }
+    return g_dragging;
 }
 }  // namespace
 
@@ -132,26 +156,31 @@ void computeMatricesFromInputs() {
     GLFWwindow* window = app ? static_cast<GLFWwindow*>(app->nativeWindow()) : nullptr;
     if (!started) {
         started = true;
-        if (app && app->hasKnob("camera")) c.setPose(app->knob("camera"));  // checked by the parser
-        if (window) captureCursor(window);
+        if (window) listen(window);
     }
+    // The start pose, and a new one whenever --camera changes (checked by the parser or set()).
+    if (app && app->hasKnob("camera") && app->changed("camera")) c.setPose(app->knob("camera"));
     if (app) {
         in.width = app->width();
         in.height = app->height();
         in.deltaTime = app->deltaTime();
     }
     if (window) {
+        capture(window, wantsTurning(window, *app));
         glfwGetCursorPos(window, &in.cursorX, &in.cursorY);
-        in.settle = g_settleFrames > 0 || !g_focused;  // an unfocused window has no mouse to follow
+        // An unfocused window has no mouse to follow; a free cursor (overlay shown) turns nothing.
+        in.settle = g_settleFrames > 0 || !g_focused || !g_captured;
         if (g_settleFrames > 0) --g_settleFrames;
         auto down = [&](int a, int b) {
             return glfwGetKey(window, a) == GLFW_PRESS || glfwGetKey(window, b) == GLFW_PRESS;
         };
-        in.forward = down(GLFW_KEY_UP, GLFW_KEY_W);
-        in.back = down(GLFW_KEY_DOWN, GLFW_KEY_S);
-        in.right = down(GLFW_KEY_RIGHT, GLFW_KEY_D);
-        in.left = down(GLFW_KEY_LEFT, GLFW_KEY_A);
-        in.scroll = g_scroll;
+        if (!app->uiWantsKeyboard()) {  // keys typed into the overlay's text fields move nothing
+            in.forward = down(GLFW_KEY_UP, GLFW_KEY_W);
+            in.back = down(GLFW_KEY_DOWN, GLFW_KEY_S);
+            in.right = down(GLFW_KEY_RIGHT, GLFW_KEY_D);
+            in.left = down(GLFW_KEY_LEFT, GLFW_KEY_A);
+        }
+        if (!app->uiWantsMouse()) in.scroll = g_scroll;  // the wheel over the overlay scrolls it
         g_scroll = 0;
     }
     c.update(in);

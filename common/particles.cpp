@@ -64,6 +64,20 @@ ParticleSystem::ParticleSystem(const ParticleSettings& settings)
     order_.reserve(ParticlesContainer_.size());
 }
 
+void ParticleSystem::setRate(double rate) { rate_ = saneRate(rate); }
+
+void ParticleSystem::resize(int maxParticles) {
+    size_t size = size_t(std::max(maxParticles, 0));
+    count_ = std::min(count_, int(size));
+    ParticlesContainer_.resize(size);
+    for (size_t i = size_t(count_); i < size; ++i) ParticlesContainer_[i] = Particle();  // the free slots
+    positionSize_.resize(4 * size);
+    color_.resize(4 * size);
+    order_.clear();
+    order_.reserve(size);
+    orderValid_ = false;
+}
+
 int ParticleSystem::emit(double dt) {
     // A step that is not > 0 (0, negative, NaN) spawns nothing; past a second the cap below
     // applies anyway, and infinity stays out of the sum.

@@ -106,6 +106,12 @@ public:
     // the last step).
     void fillBuffers();
 
+    // Changes while it runs (--set, the overlay): rate and gravity apply from the next frame;
+    // a new size keeps the live particles, the oldest first, as many as fit.
+    void setRate(double rate);
+    void setGravity(float gravity) { gravity_ = gravity; }
+    void resize(int maxParticles);
+
     int ParticlesCount() const { return count_; }
     int MaxParticles() const { return int(ParticlesContainer_.size()); }
     int freeCount() const { return MaxParticles() - count_; }

@@ -23,7 +23,7 @@ public:
     };
 
     ~PassTimer();
-    void enable() { enabled_ = true; }
+    void enable(bool on) { enabled_ = on; }
     bool enabled() const { return enabled_; }
 
     void beginFrame(int frame);

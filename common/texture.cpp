@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "app.hpp"
 #include "resources.hpp"
 
 namespace {
@@ -181,3 +182,55 @@ GLuint loadDDS(const char* imagepath) {
     }
     return uploadDds(path, image);
 }
+
+namespace ogl {
+
+static const std::vector<std::string> kTextureFilters = {"nearest", "linear", "nearest-mipmap-linear", "trilinear",
+                                                         "anisotropic"};
+
+Knob textureFilterKnob() {
+    return Knob::choice("texture-filter", "trilinear",
+                        "how textures are sampled (nearest-mipmap-linear: GL's default, which the original leaves "
+                        "on its DDS textures)",
+                        kTextureFilters);
+}
+
+bool anisotropicFilteringSupported() {
+    return GLEW_EXT_texture_filter_anisotropic || GLEW_ARB_texture_filter_anisotropic;
+}
+
+bool setTextureFilter(GLuint texture, const std::string& filter, std::string& error) {
+    GLint minFilter = GL_LINEAR_MIPMAP_LINEAR, magFilter = GL_LINEAR;
+    if (filter == "nearest") minFilter = magFilter = GL_NEAREST;  // the text's first loadBMP_custom: blocky
+    else if (filter == "linear") minFilter = GL_LINEAR;           // the 4 nearest texels, no mipmaps
+    else if (filter == "nearest-mipmap-linear") minFilter = GL_NEAREST_MIPMAP_LINEAR;
+    else if (filter != "trilinear" && filter != "anisotropic") {
+        error = "unknown texture filter '" + filter + "'";
+        return false;
+    }
+    if (filter == "anisotropic" && !anisotropicFilteringSupported()) {
+        error = "anisotropic filtering: this renderer has no GL_EXT_texture_filter_anisotropic";
+        return false;
+    }
+    GLint bound = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, minFilter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, magFilter);
+    if (anisotropicFilteringSupported()) {  // the text gives no code for it: it needs an extension
+        GLfloat anisotropy = 1.0f;
+        if (filter == "anisotropic") glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &anisotropy);
+        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy);
+    }
+    glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+    return true;
+}
+
+bool setTextureFilter(App& app, GLuint texture) {
+    std::string error;
+    if (setTextureFilter(texture, app.knob("texture-filter"), error)) return true;
+    app.fail("--texture-filter: " + error);
+    return false;
+}
+
+}  // namespace ogl

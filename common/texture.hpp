@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "args.hpp"
+
 namespace ogl {
 
 // A decoded picture in GL row order: data's first row is the BOTTOM row of the picture (t = 0).
@@ -59,6 +61,22 @@ bool decodeDDS(const uint8_t* data, size_t size, DdsImage& out, std::string& err
 bool decompressDXT(DdsImage::Format format, const uint8_t* blocks, size_t size, int width, int height,
                    std::vector<uint8_t>& rgba);
 
+}  // namespace ogl
+
+namespace ogl {
+// The knob every lesson that samples a texture takes: --texture-filter nearest | linear |
+// nearest-mipmap-linear (GL's default minification, which the text's loadDDS leaves on, so the
+// original samples its DDS textures with it) | trilinear (the default: the text's advice in
+// lesson 5) | anisotropic (trilinear plus the renderer's largest anisotropy).
+Knob textureFilterKnob();
+// Sets a texture's minification and magnification filters (and anisotropy) by that name. False
+// with the reason in `error` for an unknown name, or anisotropic on a renderer without it.
+bool setTextureFilter(GLuint texture, const std::string& filter, std::string& error);
+class App;
+// The same with the app's --texture-filter; false after app.fail(reason). A lesson calls it
+// when the knob changed: `if (app.changed("texture-filter") && !ogl::setTextureFilter(app, T)) break;`
+bool setTextureFilter(App& app, GLuint texture);
+bool anisotropicFilteringSupported();
 }  // namespace ogl
 
 // The text's loaders. Files are found with ogl::findResource (next to the executable, --assets, ...).

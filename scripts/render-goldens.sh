@@ -19,3 +19,15 @@ while read -r name lesson flags; do
   eval "args=($flags)"  # words, with quotes as CMake's separate_arguments reads them ("Hello, world!")
   "$build/$lesson/$lesson" --backend egl --software --size 512x384 --screenshot "tests/golden/$name.png" "${args[@]}" >/dev/null
 done < tests/render/cases.txt
+
+# The overlay's goldens (tests/render/overlay_test.cpp compares them with a looser rule: their
+# frame times are measured, so they differ from run to run).
+while read -r name lesson flags; do
+  if [ $# -gt 0 ] && [[ " $* " != *" $name "* ]]; then continue; fi
+  echo "render-goldens: $name"
+  eval "args=($flags)"
+  "$build/$lesson/$lesson" --backend egl --software --size 512x384 --screenshot "tests/golden/$name.png" "${args[@]}" >/dev/null
+done <<'CASES'
+tutorial16_shadowmaps-ui tutorial16_shadowmaps --ui on --camera 11,7,3,-110,-32 --frames 5
+tutorial17_rotations-ui tutorial17_rotations --ui on --frames 30
+CASES

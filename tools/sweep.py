@@ -235,10 +235,10 @@ class Sweep:
     def texfilter(self):
         L, f, w = "tutorial05_textured_cube", self.a.cheap_frames, self.a.cheap_warmup
         ref_png = os.path.join(self.img, "l05-filter-ref-ssaa4.png")
-        self.supersampled(L, ["--filter", "anisotropic"], ref_png, f)
+        self.supersampled(L, ["--texture-filter", "anisotropic"], ref_png, f)
         for fl in ("nearest", "linear", "trilinear", "anisotropic"):
             png = os.path.join(self.img, f"l05-filter-{fl}.png")
-            b = self.render(L, ["--filter", fl], png, f, w)
+            b = self.render(L, ["--texture-filter", fl], png, f, w)
             self.record("texture filter", L, fl, "anisotropic, 2x size, 2x2 down", png, ref_png, b,
                         progress=f"lesson05 filter {fl}")
 

@@ -30,23 +30,6 @@ int main(int argc, char** argv) {
     // Get a handle for our "MVP" uniform. Only at initialisation time.
     GLuint MatrixID = glGetUniformLocation(programID, "MVP");
 
-    // Camera matrix
-    glm::mat4 View = glm::lookAt(
-        glm::vec3(4, 3, 3),  // Camera is at (4,3,3), in World Space
-        glm::vec3(0, 0, 0),  // and looks at the origin
-        app.knobOn("upside-down") ? glm::vec3(0, -1, 0) : glm::vec3(0, 1, 0)  // Head is up
-    );
-
-    // Model matrix : an identity matrix (model will be at the origin), or the exercise's
-    // translate/rotate/scale. T*R*S scales first, then rotates, then translates; S*R*T
-    // translates first, so the rotation and the scale move the triangle's centre too.
-    glm::mat4 Model = glm::mat4(1.0f);
-    glm::mat4 TranslationMatrix = glm::translate(glm::mat4(1.0f), glm::vec3(1.0f, 0.0f, 0.0f));
-    glm::mat4 RotationMatrix = glm::rotate(glm::mat4(1.0f), glm::radians(45.0f), glm::vec3(0.0f, 1.0f, 0.0f));
-    glm::mat4 ScalingMatrix = glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
-    if (app.knob("model") == "trs") Model = TranslationMatrix * RotationMatrix * ScalingMatrix;
-    if (app.knob("model") == "srt") Model = ScalingMatrix * RotationMatrix * TranslationMatrix;
-
     static const GLfloat g_vertex_buffer_data[] = {
         -1.0f, -1.0f, 0.0f,
          1.0f, -1.0f, 0.0f,
@@ -58,19 +41,38 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
 
-    bool ortho = app.knob("projection") == "ortho";
+    // The translation, rotation and scaling of the exercise.
+    glm::mat4 TranslationMatrix = glm::translate(glm::mat4(1.0f), glm::vec3(1.0f, 0.0f, 0.0f));
+    glm::mat4 RotationMatrix = glm::rotate(glm::mat4(1.0f), glm::radians(45.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    glm::mat4 ScalingMatrix = glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+
+    // The text computes the matrices once, before the loop; here they are made each frame, since
+    // the window can be resized and the knobs changed while the lesson runs (--set, the overlay).
     while (app.frame()) {
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT);
 
         // Modern GLM takes radians (the text's GLM took degrees), and glm::perspective's angle is
         // the vertical field of view (the text's comment says horizontal). The aspect follows the
-        // framebuffer (4:3 at the default 1024x768, as in the text), which a window may resize,
-        // so the projection is made each frame rather than once before the loop.
+        // framebuffer (4:3 at the default 1024x768, as in the text).
         float aspect = float(app.width()) / float(app.height());
         glm::mat4 Projection = glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f);
-        if (ortho)  // in world units; wide enough to show the triangle whole
+        if (app.knob("projection") == "ortho")  // in world units; wide enough to show the triangle whole
             Projection = glm::ortho(-2.0f * aspect, 2.0f * aspect, -2.0f, 2.0f, 0.1f, 100.0f);
+
+        // Camera matrix
+        glm::mat4 View = glm::lookAt(
+            glm::vec3(4, 3, 3),  // Camera is at (4,3,3), in World Space
+            glm::vec3(0, 0, 0),  // and looks at the origin
+            app.knobOn("upside-down") ? glm::vec3(0, -1, 0) : glm::vec3(0, 1, 0)  // Head is up
+        );
+
+        // Model matrix : an identity matrix (model will be at the origin), or the exercise's
+        // translate/rotate/scale. T*R*S scales first, then rotates, then translates; S*R*T
+        // translates first, so the rotation and the scale move the triangle's centre too.
+        glm::mat4 Model = glm::mat4(1.0f);
+        if (app.knob("model") == "trs") Model = TranslationMatrix * RotationMatrix * ScalingMatrix;
+        if (app.knob("model") == "srt") Model = ScalingMatrix * RotationMatrix * TranslationMatrix;
 
         // Our ModelViewProjection : multiplication of our 3 matrices (the other way around).
         glm::mat4 MVP = Projection * View * Model;

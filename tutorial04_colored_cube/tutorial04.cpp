@@ -27,12 +27,6 @@ int main(int argc, char** argv) {
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
 
-    // Enable depth test: accept a fragment if it is closer to the camera than the former one.
-    if (app.knob("depth-test") == "on") {
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-    }
-    if (app.knob("cull") == "back") glEnable(GL_CULL_FACE);
 
     GLuint VertexArrayID;
     glGenVertexArrays(1, &VertexArrayID);
@@ -53,14 +47,11 @@ int main(int argc, char** argv) {
     // One colour for each vertex. The text lists 36 colours "generated randomly"; the
     // exercise asks for our own: random from --seed, or from the vertex position.
     static GLfloat g_color_buffer_data[12 * 3 * 3];
-    float phase[12 * 3 * 3];
+    GLfloat randomColors[12 * 3 * 3], phase[12 * 3 * 3];
     std::mt19937 rng(app.seed());
-    for (int v = 0; v < 12 * 3; v++) {
-        for (int c = 0; c < 3; c++) {
-            float fromPosition = 0.5f + 0.5f * g_vertex_buffer_data[3 * v + c];
-            g_color_buffer_data[3 * v + c] = app.knob("colors") == "position" ? fromPosition : random01(rng);
-            phase[3 * v + c] = 6.2831853f * random01(rng);
-        }
+    for (int i = 0; i < 12 * 3 * 3; i++) {
+        randomColors[i] = random01(rng);
+        phase[i] = 6.2831853f * random01(rng);
     }
 
     GLuint vertexbuffer;
@@ -68,25 +59,20 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
 
-    GLuint colorbuffer;
+    GLuint colorbuffer;  // filled in the loop: --colors can change while the lesson runs
     glGenBuffers(1, &colorbuffer);
-    glBindBuffer(GL_ARRAY_BUFFER, colorbuffer);
-    glBufferData(GL_ARRAY_BUFFER, sizeof(g_color_buffer_data), g_color_buffer_data, GL_STATIC_DRAW);
 
     // The exercise's second object: lesson 3's triangle, beside the cube, in one red.
-    bool withTriangle = app.knobOn("with-triangle");
     static const GLfloat g_triangle_buffer_data[] = {-1.0f, -1.0f, 0.0f, 1.0f, -1.0f, 0.0f, 0.0f, 1.0f, 0.0f};
     static const GLfloat g_triangle_color_data[] = {1, 0, 0, 1, 0, 0, 1, 0, 0};
     glm::mat4 TriangleModel = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 3.0f));
-    GLuint trianglebuffer = 0, trianglecolorbuffer = 0;
-    if (withTriangle) {
-        glGenBuffers(1, &trianglebuffer);
-        glBindBuffer(GL_ARRAY_BUFFER, trianglebuffer);
-        glBufferData(GL_ARRAY_BUFFER, sizeof(g_triangle_buffer_data), g_triangle_buffer_data, GL_STATIC_DRAW);
-        glGenBuffers(1, &trianglecolorbuffer);
-        glBindBuffer(GL_ARRAY_BUFFER, trianglecolorbuffer);
-        glBufferData(GL_ARRAY_BUFFER, sizeof(g_triangle_color_data), g_triangle_color_data, GL_STATIC_DRAW);
-    }
+    GLuint trianglebuffer, trianglecolorbuffer;
+    glGenBuffers(1, &trianglebuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, trianglebuffer);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(g_triangle_buffer_data), g_triangle_buffer_data, GL_STATIC_DRAW);
+    glGenBuffers(1, &trianglecolorbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, trianglecolorbuffer);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(g_triangle_color_data), g_triangle_color_data, GL_STATIC_DRAW);
 
     // Draws `count` vertices from the two buffers with the given MVP.
     auto draw = [&](GLuint positions, GLuint colors, int count, const glm::mat4& mvp) {
@@ -102,17 +88,33 @@ int main(int argc, char** argv) {
         glDisableVertexAttribArray(1);
     };
 
-    bool animate = app.knobOn("animate-colors");
     while (app.frame()) {
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
+        // Enable depth test: accept a fragment if it is closer to the camera than the former one.
+        if (app.knob("depth-test") == "on") {
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_LESS);
+        } else {
+            glDisable(GL_DEPTH_TEST);
+        }
+        if (app.knob("cull") == "back") glEnable(GL_CULL_FACE);
+        else glDisable(GL_CULL_FACE);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+        if (app.changed({"colors", "animate-colors"})) {  // the colours, from the position or random ones
+            for (int i = 0; i < 12 * 3 * 3; i++)
+                g_color_buffer_data[i] =
+                    app.knob("colors") == "position" ? 0.5f + 0.5f * g_vertex_buffer_data[i] : randomColors[i];
+            glBindBuffer(GL_ARRAY_BUFFER, colorbuffer);
+            glBufferData(GL_ARRAY_BUFFER, sizeof(g_color_buffer_data), g_color_buffer_data, GL_STATIC_DRAW);
+        }
 
         // The projection follows the framebuffer's aspect, each frame: a window may be resized.
         glm::mat4 Projection =
             glm::perspective(glm::radians(45.0f), float(app.width()) / float(app.height()), 0.1f, 100.0f);
         glm::mat4 MVP = Projection * View * Model;
 
-        if (animate) {  // new colours each frame, a smooth wave from each vertex's own phase
+        if (app.knobOn("animate-colors")) {  // new colours each frame, a smooth wave from each vertex's own phase
             GLfloat animated[12 * 3 * 3];
             for (int i = 0; i < 12 * 3 * 3; i++)
                 animated[i] = 0.5f + 0.5f * std::sin(float(app.time()) * 2.0f + phase[i] + g_color_buffer_data[i]);
@@ -122,15 +124,14 @@ int main(int argc, char** argv) {
 
         glUseProgram(programID);
         draw(vertexbuffer, colorbuffer, 12 * 3, MVP);  // 12*3 indices starting at 0 -> 12 triangles
-        if (withTriangle) draw(trianglebuffer, trianglecolorbuffer, 3, Projection * View * TriangleModel);
+        if (app.knobOn("with-triangle"))
+            draw(trianglebuffer, trianglecolorbuffer, 3, Projection * View * TriangleModel);
     }
 
     glDeleteBuffers(1, &vertexbuffer);
     glDeleteBuffers(1, &colorbuffer);
-    if (withTriangle) {
-        glDeleteBuffers(1, &trianglebuffer);
-        glDeleteBuffers(1, &trianglecolorbuffer);
-    }
+    glDeleteBuffers(1, &trianglebuffer);
+    glDeleteBuffers(1, &trianglecolorbuffer);
     glDeleteProgram(programID);
     glDeleteVertexArrays(1, &VertexArrayID);
 

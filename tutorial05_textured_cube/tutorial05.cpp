@@ -17,8 +17,7 @@ int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 05 - Textured Cube",
                  {ogl::Knob::choice("format", "bmp", "which uvtemplate file to load (the text starts with the BMP)",
                                     {"bmp", "tga", "dds"}),
-                  ogl::Knob::choice("filter", "trilinear", "texture filtering, as the lesson compares them",
-                                    {"nearest", "linear", "trilinear", "anisotropic"})});
+                  ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -37,30 +36,7 @@ int main(int argc, char** argv) {
     glm::mat4 View = glm::lookAt(glm::vec3(4, 3, 3), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
     glm::mat4 Model = glm::mat4(1.0f);
 
-    // Load the texture. All three loaders give OpenGL's row order (the picture's bottom row
-    // at v = 0), so the same UVs fit every format; the text instead flips V for DDS.
-    const std::string& format = app.knob("format");
-    GLuint Texture = format == "bmp"   ? loadBMP_custom("uvtemplate.bmp")
-                     : format == "tga" ? loadTGA_glfw("uvtemplate.tga")
-                                       : loadDDS("uvtemplate.DDS");
-    if (!Texture) return app.fail("cannot load the texture");
-
-    // The filtering variants of the lesson. The loaders leave trilinear filtering with mipmaps.
-    glBindTexture(GL_TEXTURE_2D, Texture);
-    const std::string& filter = app.knob("filter");
-    if (filter == "nearest") {  // the text's first loadBMP_custom: blocky
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    } else if (filter == "linear") {  // blends the 4 nearest texels, no mipmaps
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    } else if (filter == "anisotropic") {  // the text gives no code: it needs an extension
-        if (!GLEW_EXT_texture_filter_anisotropic && !GLEW_ARB_texture_filter_anisotropic)
-            return app.fail("--filter anisotropic: this renderer has no GL_EXT_texture_filter_anisotropic");
-        GLfloat maxAnisotropy = 1.0f;
-        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maxAnisotropy);
-        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, maxAnisotropy);
-    }
+    GLuint Texture = 0;  // loaded in the loop: --format can change while the lesson runs
     GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
 
     // The lesson-4 cube and two UV coordinates for each of its vertices (common/cube.hpp: the
@@ -79,6 +55,23 @@ int main(int argc, char** argv) {
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_uv_buffer_data), g_uv_buffer_data, GL_STATIC_DRAW);
 
     while (app.frame()) {
+        // Load the texture (again when --format changes). All three loaders give OpenGL's row
+        // order (the picture's bottom row at v = 0), so the same UVs fit every format; the text
+        // instead flips V for DDS.
+        if (app.changed("format")) {
+            glDeleteTextures(1, &Texture);
+            const std::string& format = app.knob("format");
+            Texture = format == "bmp"   ? loadBMP_custom("uvtemplate.bmp")
+                      : format == "tga" ? loadTGA_glfw("uvtemplate.tga")
+                                        : loadDDS("uvtemplate.DDS");
+            if (!Texture) {
+                app.fail("cannot load the texture");
+                break;
+            }
+        }
+        // The filtering the lesson compares (common/texture: nearest is the text's first
+        // loadBMP_custom, blocky; linear blends the 4 nearest texels; trilinear adds mipmaps).
+        if (app.changed({"format", "texture-filter"}) && !ogl::setTextureFilter(app, Texture)) break;
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 

@@ -18,14 +18,13 @@ int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 06 - Keyboard and Mouse",
                  {ogl::cameraKnob(),
                   ogl::Knob::flag("orbit", "the exercise: orbit the cube (radius 5, height 2) instead of flying"),
-                  ogl::Knob::choice("cull", "back", "hidden-surface removal by face culling", {"back", "none"})});
+                  ogl::Knob::choice("cull", "back", "hidden-surface removal by face culling", {"back", "none"}),
+                  ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    // Cull triangles which normal is not towards the camera
-    if (app.knob("cull") == "back") glEnable(GL_CULL_FACE);
 
     GLuint VertexArrayID;
     glGenVertexArrays(1, &VertexArrayID);
@@ -54,9 +53,12 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_uv_buffer_data), g_uv_buffer_data, GL_STATIC_DRAW);
 
-    bool orbit = app.knobOn("orbit");
     while (app.frame()) {
+        if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
+        // Cull triangles which normal is not towards the camera
+        if (app.knob("cull") == "back") glEnable(GL_CULL_FACE);
+        else glDisable(GL_CULL_FACE);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
         glUseProgram(programID);
@@ -65,7 +67,7 @@ int main(int argc, char** argv) {
         computeMatricesFromInputs();
         glm::mat4 ProjectionMatrix = getProjectionMatrix();
         glm::mat4 ViewMatrix = getViewMatrix();
-        if (orbit) {  // position = ObjectCenter + (radius*cos(time), height, radius*sin(time))
+        if (app.knobOn("orbit")) {  // position = ObjectCenter + (radius*cos(time), height, radius*sin(time))
             float t = float(app.time());
             glm::vec3 ObjectCenter(0, 0, 0);
             glm::vec3 position = ObjectCenter + glm::vec3(5.0f * std::cos(t), 2.0f, 5.0f * std::sin(t));

@@ -3,6 +3,7 @@
 #include <GL/glew.h>
 
 #include <cctype>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 07 - Model Loading",
                  {ogl::cameraKnob(),
                   ogl::Knob::text("model", "cube.obj", "the OBJ file to show"),
-                  ogl::Knob::text("texture", "uvtemplate.DDS", "its texture (.bmp, .tga or .DDS)")});
+                  ogl::Knob::text("texture", "uvtemplate.DDS", "its texture (.bmp, .tga or .DDS)"),
+                  ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -35,36 +37,50 @@ int main(int argc, char** argv) {
     if (!programID) return app.fail("cannot build the shader program");
     GLuint MatrixID = glGetUniformLocation(programID, "MVP");
 
-    // The text uses uvmap.DDS here ("sorry, the texture is ugly"); the uvtemplate shows
-    // that cube.obj's UVs are right.
-    std::string texture = app.knob("texture");
-    std::string ext = texture.size() >= 4 ? texture.substr(texture.size() - 4) : "";
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    GLuint Texture = ext == ".bmp" ? loadBMP_custom(texture.c_str())
-                     : ext == ".tga" ? loadTGA_glfw(texture.c_str())
-                                     : loadDDS(texture.c_str());
-    if (!Texture) return app.fail("cannot load the texture");
     GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
 
-    // Read our .obj file
-    std::vector<glm::vec3> vertices;
-    std::vector<glm::vec2> uvs;
-    std::vector<glm::vec3> normals;  // Won't be used at the moment.
-    bool res = loadOBJ(app.knob("model").c_str(), vertices, uvs, normals);
-    if (!res) return app.fail("cannot load the model");
-
-    // Load it into a VBO
-    GLuint vertexbuffer;
+    // The model and its texture are read in the loop, when their knobs change (the first frame
+    // too). A file that does not load keeps what is shown; on the first frame it ends the lesson.
+    GLuint Texture = 0, vertexbuffer, uvbuffer;
     glGenBuffers(1, &vertexbuffer);
-    glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
-    glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(glm::vec3), &vertices[0], GL_STATIC_DRAW);
-
-    GLuint uvbuffer;
     glGenBuffers(1, &uvbuffer);
-    glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
-    glBufferData(GL_ARRAY_BUFFER, uvs.size() * sizeof(glm::vec2), &uvs[0], GL_STATIC_DRAW);
+    GLsizei vertexCount = 0;
 
     while (app.frame()) {
+        if (app.changed("texture")) {
+            // The text uses uvmap.DDS here ("sorry, the texture is ugly"); the uvtemplate shows
+            // that cube.obj's UVs are right.
+            std::string texture = app.knob("texture");
+            std::string ext = texture.size() >= 4 ? texture.substr(texture.size() - 4) : "";
+            for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+            GLuint loaded = ext == ".bmp" ? loadBMP_custom(texture.c_str())
+                            : ext == ".tga" ? loadTGA_glfw(texture.c_str())
+                                            : loadDDS(texture.c_str());
+            if (loaded) std::swap(Texture, loaded);
+            glDeleteTextures(1, &loaded);
+            if (!Texture) {
+                app.fail("cannot load the texture");
+                break;
+            }
+        }
+        if (app.changed({"texture", "texture-filter"}) && !ogl::setTextureFilter(app, Texture)) break;
+        if (app.changed("model")) {
+            // Read our .obj file
+            std::vector<glm::vec3> vertices;
+            std::vector<glm::vec2> uvs;
+            std::vector<glm::vec3> normals;  // Won't be used at the moment.
+            bool res = loadOBJ(app.knob("model").c_str(), vertices, uvs, normals);
+            if (res) {  // Load it into a VBO
+                glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+                glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(glm::vec3), &vertices[0], GL_STATIC_DRAW);
+                glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
+                glBufferData(GL_ARRAY_BUFFER, uvs.size() * sizeof(glm::vec2), &uvs[0], GL_STATIC_DRAW);
+                vertexCount = GLsizei(vertices.size());
+            } else if (vertexCount == 0) {
+                app.fail("cannot load the model");
+                break;
+            }
+        }
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
@@ -88,7 +104,7 @@ int main(int argc, char** argv) {
         glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
         glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, (void*)0);
 
-        glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size()));
+        glDrawArrays(GL_TRIANGLES, 0, vertexCount);
 
         glDisableVertexAttribArray(0);
         glDisableVertexAttribArray(1);

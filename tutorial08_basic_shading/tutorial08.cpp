@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 08 - Basic Shading",
                  {ogl::cameraKnob(), ogl::Knob::vec3("light-pos", "4,4,4", "light position in world space"),
                   ogl::Knob::number("light-power", 50, "light power (the text's \"60 W\")", 0, 10000),
-                  ogl::Knob::vec3("light-color", "1,1,1", "light colour")});
+                  ogl::Knob::vec3("light-color", "1,1,1", "light colour", 0, 1), ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -64,11 +64,8 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ARRAY_BUFFER, normalbuffer);
     glBufferData(GL_ARRAY_BUFFER, normals.size() * sizeof(glm::vec3), &normals[0], GL_STATIC_DRAW);
 
-    glm::vec3 lightPos = app.knobVec3("light-pos");
-    glm::vec3 lightColor = app.knobVec3("light-color");
-    float lightPower = float(app.knobNumber("light-power"));
-
     while (app.frame()) {
+        if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
@@ -83,9 +80,12 @@ int main(int argc, char** argv) {
         glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
         glUniformMatrix4fv(ModelMatrixID, 1, GL_FALSE, &ModelMatrix[0][0]);
         glUniformMatrix4fv(ViewMatrixID, 1, GL_FALSE, &ViewMatrix[0][0]);
+        // The light's knobs, read each frame: they may change while the lesson runs.
+        glm::vec3 lightPos = app.knobVec3("light-pos");
+        glm::vec3 lightColor = app.knobVec3("light-color");
         glUniform3f(LightID, lightPos.x, lightPos.y, lightPos.z);
         glUniform3f(LightColorID, lightColor.x, lightColor.y, lightColor.z);
-        glUniform1f(LightPowerID, lightPower);
+        glUniform1f(LightPowerID, float(app.knobNumber("light-power")));
 
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, Texture);

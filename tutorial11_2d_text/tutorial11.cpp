@@ -20,7 +20,8 @@ using namespace glm;
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 11 - 2D Fonts",
                  {ogl::cameraKnob(), ogl::Knob::text("text", "", "an extra line to print at (10, 400), size 30"),
-                  ogl::Knob::text("font", "Holstein.DDS", "font texture: 16x16 cells, .DDS, .tga or .bmp")});
+                  ogl::Knob::text("font", "Holstein.DDS", "font texture: 16x16 cells, .DDS, .tga or .bmp"),
+                  ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -78,14 +79,19 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indexBytes.size(), indexBytes.data(), GL_STATIC_DRAW);
 
-    // Initialize our little text library with the Holstein font
-    // (the text loads Holstein.tga; the texture is chosen by its extension, so --font Holstein.tga works).
-    initText2D(app.knob("font").c_str());
-    if (!ogl::text2DReady()) return app.fail("cannot load the font");
-    // A command line is UTF-8; the atlas holds Latin-1 bytes (é is one byte there, two in UTF-8).
-    std::string extraLine = ogl::latin1FromUtf8(app.knob("text"));
-
     while (app.frame()) {
+        if (app.changed("font")) {
+            // Initialize our little text library with the Holstein font (the text loads
+            // Holstein.tga; the texture is chosen by its extension, so --font Holstein.tga works).
+            // A font that does not load leaves no text (the loader says why); at the start it
+            // ends the lesson.
+            initText2D(app.knob("font").c_str());
+            if (!ogl::text2DReady() && app.frameIndex() == 0) {
+                app.fail("cannot load the font");
+                break;
+            }
+        }
+        if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
         {
             auto pass = app.pass("scene");  // timed with --stats and --benchmark
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -134,7 +140,8 @@ int main(int argc, char** argv) {
         char text[256];
         std::snprintf(text, sizeof text, "%.2f sec", app.time());
         printText2D(text, 10, 500, 60);
-        printText2D(extraLine.c_str(), 10, 400, 30);  // nothing when --text is not given
+        // A command line is UTF-8; the atlas holds Latin-1 bytes (é is one byte there, two in UTF-8).
+        printText2D(ogl::latin1FromUtf8(app.knob("text")).c_str(), 10, 400, 30);  // nothing for no --text
     }
 
     glDeleteBuffers(1, &vertexbuffer);

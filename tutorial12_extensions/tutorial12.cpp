@@ -72,13 +72,78 @@ static void GLAPIENTRY DebugOutputCallback(GLenum source, GLenum type, GLuint id
                  typeName(type), severityName(severity), id, message);
 }
 
+// Feature 1, error reports: the debug-output callback (it needs a debug context, which the App
+// asks for), else glGetError after each call that may fail. Returns whether the callback is on.
+static bool pickErrorReports(bool fallback) {
+    bool haveCallback = !fallback && (GLEW_ARB_debug_output || GLEW_KHR_debug);
+    if (haveCallback) {
+        if (GLEW_KHR_debug) glEnable(GL_DEBUG_OUTPUT);  // back on after --fallback turned it off
+        if (GLEW_ARB_debug_output) glDebugMessageCallbackARB(DebugOutputCallback, nullptr);
+        else glDebugMessageCallback(DebugOutputCallback, nullptr);
+        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS_ARB);
+        std::printf("path: errors reported by the %s callback\n",
+                    GLEW_ARB_debug_output ? "ARB_debug_output" : "KHR_debug");
+    } else {
+        if (GLEW_KHR_debug) glDisable(GL_DEBUG_OUTPUT);  // --fallback: as if there were no such extension
+        std::printf("path: no debug-output extension; errors read with glGetError\n");
+    }
+    return haveCallback;
+}
+
+// Feature 2, sharper textures at grazing angles: anisotropic filtering, else trilinear (what
+// --texture-filter anisotropic falls back to here); the other filters as asked.
+static bool pickTextureFilter(ogl::App& app, GLuint Texture, bool fallback) {
+    std::string filter = app.knob("texture-filter"), error;
+    if (filter == "anisotropic" && (fallback || !GLEW_EXT_texture_filter_anisotropic)) {
+        filter = "trilinear";
+        std::printf("path: no anisotropic filtering; trilinear\n");
+    } else if (filter == "anisotropic") {
+        GLfloat maxAnisotropy = 1.0f;
+        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maxAnisotropy);
+        std::printf("path: anisotropic filtering, %gx\n", maxAnisotropy);
+    }
+    if (ogl::setTextureFilter(Texture, filter, error)) return true;
+    app.fail("--texture-filter: " + error);
+    return false;
+}
+
+// The lesson's deliberate mistakes, each a GL_INVALID_ENUM, and a shader with syntax errors;
+// true when every one was noticed.
+static bool demoErrors(bool haveCallback) {
+    const int deliberate = 3;
+    int caught = 0;
+    g_caughtErrors = 0;
+    auto check = [&](const char* call) {
+        bool seen = haveCallback ? g_caughtErrors > caught : glGetError() != GL_NO_ERROR;
+        if (seen) caught++;
+        std::printf("%s: %s\n", call, seen ? "caught" : "NOT caught");
+        g_caughtErrors = caught;
+    };
+    glEnable(GL_DEPTH);  // meant GL_DEPTH_TEST
+    check("glEnable(GL_DEPTH)");
+    glDepthFunc(GL_LEFT);  // meant GL_LESS
+    check("glDepthFunc(GL_LEFT)");
+    glEnable(GL_CULL_FACE_MODE);  // meant GL_CULL_FACE
+    check("glEnable(GL_CULL_FACE_MODE)");
+    while (glGetError() != GL_NO_ERROR) {
+    }  // handled: the App must not count them again
+    std::printf("caught %d of %d deliberate errors\n", caught, deliberate);
+    // And a shader with syntax errors: LoadShaders names the file and the line.
+    GLuint broken = LoadShaders("StandardShading.vertexshader", "StandardShading_WithSyntaxErrors.fragmentshader");
+    std::printf("the shader with syntax errors was %s\n", broken ? "ACCEPTED" : "rejected");
+    glDeleteProgram(broken);
+    return caught == deliberate && !broken;
+}
+
 int main(int argc, char** argv) {
+    ogl::Knob filterKnob = ogl::textureFilterKnob();
+    filterKnob.defaultValue = "anisotropic";  // the lesson's feature 2, when the extension is there
     ogl::App app(argc, argv, "Tutorial 12 - Extensions",
                  {ogl::cameraKnob(),
                   ogl::Knob::flag("demo-errors", "make the lesson's deliberate GL errors and show each one caught"),
-                  ogl::Knob::flag("fallback", "act as if no optional extension existed: take every fallback path")});
+                  ogl::Knob::flag("fallback", "act as if no optional extension existed: take every fallback path"),
+                  filterKnob});
     if (!app.ok()) return app.exitCode();
-    bool fallback = app.knobOn("fallback");
 
     // The context's extensions, as glGetStringi gives them.
     GLint NumberOfExtensions = 0;
@@ -98,45 +163,6 @@ int main(int argc, char** argv) {
         bool hard = isExtensionSupported(k.name);
         std::printf("%s: %s (GLEW says %s)\n", k.name, hard ? "yes" : "no", k.glew ? "yes" : "no");
         if (hard != bool(k.glew)) return app.fail(std::string("GLEW and glGetStringi disagree on ") + k.name);
-    }
-
-    // Feature 1, error reports: the debug-output callback (it needs a debug context, which
-    // the App asks for), else glGetError after each call that may fail.
-    bool haveCallback = !fallback && (GLEW_ARB_debug_output || GLEW_KHR_debug);
-    if (haveCallback) {
-        if (GLEW_ARB_debug_output) glDebugMessageCallbackARB(DebugOutputCallback, nullptr);
-        else glDebugMessageCallback(DebugOutputCallback, nullptr);
-        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS_ARB);
-        std::printf("path: errors reported by the %s callback\n",
-                    GLEW_ARB_debug_output ? "ARB_debug_output" : "KHR_debug");
-    } else {
-        if (GLEW_KHR_debug) glDisable(GL_DEBUG_OUTPUT);  // --fallback: as if there were no such extension
-        std::printf("path: no debug-output extension; errors read with glGetError\n");
-    }
-
-    if (app.knobOn("demo-errors")) {
-        // The lesson's deliberate mistakes, each a GL_INVALID_ENUM.
-        const int deliberate = 3;
-        int caught = 0;
-        auto check = [&](const char* call) {
-            bool seen = haveCallback ? g_caughtErrors > caught : glGetError() != GL_NO_ERROR;
-            if (seen) caught++;
-            std::printf("%s: %s\n", call, seen ? "caught" : "NOT caught");
-            g_caughtErrors = caught;
-        };
-        glEnable(GL_DEPTH);  // meant GL_DEPTH_TEST
-        check("glEnable(GL_DEPTH)");
-        glDepthFunc(GL_LEFT);  // meant GL_LESS
-        check("glDepthFunc(GL_LEFT)");
-        glEnable(GL_CULL_FACE_MODE);  // meant GL_CULL_FACE
-        check("glEnable(GL_CULL_FACE_MODE)");
-        while (glGetError() != GL_NO_ERROR) {
-        }  // handled: the App must not count them again
-        std::printf("caught %d of %d deliberate errors\n", caught, deliberate);
-        // And a shader with syntax errors: LoadShaders names the file and the line.
-        GLuint broken = LoadShaders("StandardShading.vertexshader", "StandardShading_WithSyntaxErrors.fragmentshader");
-        std::printf("the shader with syntax errors was %s\n", broken ? "ACCEPTED" : "rejected");
-        if (caught != deliberate || broken) return app.fail("a deliberate error went unnoticed");
     }
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -160,16 +186,6 @@ int main(int argc, char** argv) {
 
     GLuint Texture = loadDDS("uvmap.DDS");
     if (!Texture) return app.fail("cannot load the texture");
-    // Feature 2, sharper textures at grazing angles: anisotropic filtering, else trilinear.
-    if (!fallback && GLEW_EXT_texture_filter_anisotropic) {
-        GLfloat maxAnisotropy = 1.0f;
-        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maxAnisotropy);
-        glBindTexture(GL_TEXTURE_2D, Texture);
-        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, maxAnisotropy);
-        std::printf("path: anisotropic filtering, %gx\n", maxAnisotropy);
-    } else {
-        std::printf("path: no anisotropic filtering; trilinear\n");
-    }
 
     std::vector<glm::vec3> vertices, normals;
     std::vector<glm::vec2> uvs;
@@ -195,7 +211,17 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indexBytes.size(), indexBytes.data(), GL_STATIC_DRAW);
 
+    bool haveCallback = false;
     while (app.frame()) {
+        // The features, picked again when --fallback changes; the demonstration when it is
+        // switched on (at the start with --demo-errors).
+        if (app.changed("fallback")) haveCallback = pickErrorReports(app.knobOn("fallback"));
+        if (app.changed({"fallback", "texture-filter"}) && !pickTextureFilter(app, Texture, app.knobOn("fallback")))
+            break;
+        if (app.changed("demo-errors") && app.knobOn("demo-errors") && !demoErrors(haveCallback)) {
+            app.fail("a deliberate error went unnoticed");
+            break;
+        }
         auto pass = app.pass("scene");
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glUseProgram(programID);

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
                  {ogl::cameraKnob(), ogl::Knob::vec3("light-pos", "0,0,4", "light position in world space"),
                   ogl::Knob::number("light-power", 40, "light power", 0, 10000),
                   ogl::Knob::choice("show", "lighting", "debug lines: normals (blue), tangents (red), bitangents (green)",
-                                    {"lighting", "normal", "tangent", "bitangent"})});
+                                    {"lighting", "normal", "tangent", "bitangent"}),
+                  ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -108,39 +109,48 @@ int main(int argc, char** argv) {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indexBytes.size(), indexBytes.data(), GL_STATIC_DRAW);
 
     // Debugging with lines. The text switches to a compatibility profile for glBegin(GL_LINES);
-    // a core context has no immediate mode, so the lines go into a VBO with a tiny shader.
-    // One line per indexed vertex (the text draws one per index, repeating shared vertices).
-    const std::string show = app.knob("show");
-    const bool showLines = show != "lighting";
+    // a core context has no immediate mode, so the lines go into a VBO with a tiny shader,
+    // both made when --show first asks for lines.
     GLuint lineProgramID = 0, linebuffer = 0;
     GLuint LineMatrixID = 0, LineColorID = 0;
     std::vector<glm::vec3> lines;
     glm::vec3 lineColor(0, 0, 1);  // normals in blue, as the text's glColor3f(0,0,1)
-    if (showLines) {
-        lineProgramID = LoadShaders("LineDebug.vertexshader", "LineDebug.fragmentshader");
-        if (!lineProgramID) return app.fail("cannot build the line shader program");
-        LineMatrixID = glGetUniformLocation(lineProgramID, "MVP");
-        LineColorID = glGetUniformLocation(lineProgramID, "LineColor");
-        const std::vector<glm::vec3>& along = show == "tangent"     ? indexed_tangents
-                                              : show == "bitangent" ? indexed_bitangents
-                                                                    : indexed_normals;
-        if (show == "tangent") lineColor = glm::vec3(1, 0, 0);
-        if (show == "bitangent") lineColor = glm::vec3(0, 1, 0);
-        for (size_t i = 0; i < indexed_vertices.size(); ++i) {
-            glm::vec3 p = indexed_vertices[i];
-            lines.push_back(p);
-            p += glm::normalize(along[i]) * 0.1f;  // summed vectors are not unit: normalise first
-            lines.push_back(p);
-        }
-        glGenBuffers(1, &linebuffer);
-        glBindBuffer(GL_ARRAY_BUFFER, linebuffer);
-        glBufferData(GL_ARRAY_BUFFER, lines.size() * sizeof(glm::vec3), &lines[0], GL_STATIC_DRAW);
-    }
-
-    glm::vec3 lightPos = app.knobVec3("light-pos");
-    float lightPower = float(app.knobNumber("light-power"));
 
     while (app.frame()) {
+        if (app.changed("texture-filter") &&
+            !(ogl::setTextureFilter(app, DiffuseTexture) && ogl::setTextureFilter(app, NormalTexture) &&
+              ogl::setTextureFilter(app, SpecularTexture)))
+            break;
+        const std::string show = app.knob("show");
+        const bool showLines = show != "lighting";
+        if (app.changed("show") && showLines) {
+            if (!lineProgramID) {
+                lineProgramID = LoadShaders("LineDebug.vertexshader", "LineDebug.fragmentshader");
+                if (!lineProgramID) {
+                    app.fail("cannot build the line shader program");
+                    break;
+                }
+                LineMatrixID = glGetUniformLocation(lineProgramID, "MVP");
+                LineColorID = glGetUniformLocation(lineProgramID, "LineColor");
+                glGenBuffers(1, &linebuffer);
+            }
+            // One line per indexed vertex (the text draws one per index, repeating shared vertices).
+            const std::vector<glm::vec3>& along = show == "tangent"     ? indexed_tangents
+                                                  : show == "bitangent" ? indexed_bitangents
+                                                                        : indexed_normals;
+            lineColor = show == "tangent" ? glm::vec3(1, 0, 0) : show == "bitangent" ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+            lines.clear();
+            for (size_t i = 0; i < indexed_vertices.size(); ++i) {
+                glm::vec3 p = indexed_vertices[i];
+                lines.push_back(p);
+                p += glm::normalize(along[i]) * 0.1f;  // summed vectors are not unit: normalise first
+                lines.push_back(p);
+            }
+            glBindBuffer(GL_ARRAY_BUFFER, linebuffer);
+            glBufferData(GL_ARRAY_BUFFER, lines.size() * sizeof(glm::vec3), &lines[0], GL_STATIC_DRAW);
+        }
+        glm::vec3 lightPos = app.knobVec3("light-pos");
+        float lightPower = float(app.knobNumber("light-power"));
         computeMatricesFromInputs();
         glm::mat4 ProjectionMatrix = getProjectionMatrix();
         glm::mat4 ViewMatrix = getViewMatrix();
@@ -227,9 +237,9 @@ int main(int argc, char** argv) {
     glDeleteBuffers(1, &tangentbuffer);
     glDeleteBuffers(1, &bitangentbuffer);
     glDeleteBuffers(1, &elementbuffer);
-    if (linebuffer) glDeleteBuffers(1, &linebuffer);
+    glDeleteBuffers(1, &linebuffer);
     glDeleteProgram(programID);
-    if (lineProgramID) glDeleteProgram(lineProgramID);
+    glDeleteProgram(lineProgramID);
     glDeleteTextures(1, &DiffuseTexture);
     glDeleteTextures(1, &NormalTexture);
     glDeleteTextures(1, &SpecularTexture);

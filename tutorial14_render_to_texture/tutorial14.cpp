@@ -113,9 +113,8 @@ int main(int argc, char** argv) {
                   ogl::Knob::choice("variant", "color",
                                     "colour texture + wobble, depth texture, multisampled framebuffer, two targets",
                                     {"color", "depth", "msaa", "mrt"}),
-                  ogl::Knob::number("samples", 4, "samples of --variant msaa", 2, 16)});
+                  ogl::Knob::integer("samples", 4, "samples of --variant msaa", 2, 16), ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
-    const std::string variant = app.knob("variant");
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
     glEnable(GL_DEPTH_TEST);
@@ -127,11 +126,7 @@ int main(int argc, char** argv) {
     glBindVertexArray(VertexArrayID);
 
     GLuint programID = LoadShaders("StandardShadingRTT.vertexshader", "StandardShadingRTT.fragmentshader");
-    const char* quadShader = variant == "depth" ? "DepthTexture.fragmentshader"
-                             : variant == "mrt" ? "SplitTexture.fragmentshader"
-                                                : "WobblyTexture.fragmentshader";
-    GLuint quad_programID = LoadShaders("Passthrough.vertexshader", quadShader);
-    if (!programID || !quad_programID) return app.fail("cannot build the shader programs");
+    if (!programID) return app.fail("cannot build the shader program");
     GLuint MatrixID = glGetUniformLocation(programID, "MVP");
     GLuint ViewMatrixID = glGetUniformLocation(programID, "V");
     GLuint ModelMatrixID = glGetUniformLocation(programID, "M");
@@ -169,16 +164,13 @@ int main(int argc, char** argv) {
     // ---------------------------------------------
     // Render to Texture - specific code begins here
     // ---------------------------------------------
-    // The render targets have the framebuffer's size, so they are made on the first frame and
-    // made again when a window is resized (makeTargets, below main).
+    // The render targets have the framebuffer's size and --variant's attachments: they are made
+    // in the loop, on the first frame and again when the window is resized or the knobs change
+    // (makeTargets, above main). So is the quad's shader, which --variant picks.
     RenderTargets targets;
-    targets.variant = variant;
-    targets.samples = GLint(app.knobNumber("samples"));
+    GLuint quad_programID = 0, texID = 0, normalTexID = 0, timeID = 0;
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    if (variant == "msaa" && targets.samples > maxSamples)
-        return app.fail("--samples " + std::to_string(targets.samples) + ": at most " + std::to_string(maxSamples) +
-                        " here");
 
     // The fullscreen quad: 2 triangles covering clip space.
     static const GLfloat g_quad_vertex_buffer_data[] = {
@@ -189,12 +181,32 @@ int main(int argc, char** argv) {
     glGenBuffers(1, &quad_vertexbuffer);
     glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_quad_vertex_buffer_data), g_quad_vertex_buffer_data, GL_STATIC_DRAW);
-    GLuint texID = glGetUniformLocation(quad_programID, variant == "depth" ? "depthTexture" : "renderedTexture");
-    GLuint normalTexID = glGetUniformLocation(quad_programID, "normalTexture");
-    GLuint timeID = glGetUniformLocation(quad_programID, "time");
 
     while (app.frame()) {
-        if (app.sizeChanged()) {
+        const std::string variant = app.knob("variant");
+        if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
+        if (app.changed("variant")) {
+            glDeleteProgram(quad_programID);
+            const char* quadShader = variant == "depth" ? "DepthTexture.fragmentshader"
+                                     : variant == "mrt" ? "SplitTexture.fragmentshader"
+                                                        : "WobblyTexture.fragmentshader";
+            quad_programID = LoadShaders("Passthrough.vertexshader", quadShader);
+            if (!quad_programID) {
+                app.fail("cannot build the quad's shader program");
+                break;
+            }
+            texID = glGetUniformLocation(quad_programID, variant == "depth" ? "depthTexture" : "renderedTexture");
+            normalTexID = glGetUniformLocation(quad_programID, "normalTexture");
+            timeID = glGetUniformLocation(quad_programID, "time");
+        }
+        if (app.sizeChanged() || app.changed({"variant", "samples"})) {
+            targets.variant = variant;
+            targets.samples = GLint(app.knobNumber("samples"));
+            if (variant == "msaa" && targets.samples > maxSamples) {
+                app.fail("--samples " + std::to_string(targets.samples) + ": at most " + std::to_string(maxSamples) +
+                         " here");
+                break;
+            }
             deleteTargets(targets);
             std::string error = makeTargets(targets, app.width(), app.height());
             if (!error.empty()) {

@@ -17,7 +17,8 @@ using namespace glm;
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 15 - Lightmaps",
                  {ogl::cameraKnob(),
-                  ogl::Knob::number("bias", -2.0, "LOD bias of the lightmap fetch (mip levels; + is coarser)", -4, 4)});
+                  ogl::Knob::number("bias", -2.0, "LOD bias of the lightmap fetch (mip levels; + is coarser)", -4, 4),
+                  ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -58,9 +59,9 @@ int main(int argc, char** argv) {
     // (so texels become 1/16 the size and the artefacts shrink)". It is the other way round: +2 samples
     // two levels COARSER (texels 16 times the area), which is why its screenshot bleeds the black
     // background into the charts; -2 (upstream's TextureFragmentShaderLOD) picks finer levels.
-    float bias = float(app.knobNumber("bias"));
 
     while (app.frame()) {
+        if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
@@ -72,7 +73,7 @@ int main(int argc, char** argv) {
         glm::mat4 ModelMatrix = glm::mat4(1.0);
         glm::mat4 MVP = ProjectionMatrix * ViewMatrix * ModelMatrix;
         glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
-        glUniform1f(LODBiasID, bias);
+        glUniform1f(LODBiasID, float(app.knobNumber("bias")));
 
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, Texture);

@@ -5,7 +5,6 @@
 #include <GL/glew.h>
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -23,6 +22,41 @@ using namespace glm;
 
 static const std::vector<std::string> kFilters = {"hard", "pcf", "poisson4", "poisson16", "stratified"};
 
+// The shadow map: a framebuffer with only a depth texture, of --shadow-size. Made when the
+// scene needs shadows, made again when the size changes; none of it with --shadows off.
+struct ShadowMap {
+    GLuint FramebufferName = 0, depthTexture = 0;
+};
+
+static std::string makeShadowMap(ShadowMap& m, int shadowSize) {
+    glGenFramebuffers(1, &m.FramebufferName);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.FramebufferName);
+    // Depth texture. Slower than a depth buffer, but you can sample it later in your shader.
+    // 16 bits are usually plenty. (The text's call lacks the data argument: none, the depth
+    // pass fills it.)
+    glGenTextures(1, &m.depthTexture);
+    glBindTexture(GL_TEXTURE_2D, m.depthTexture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, shadowSize, shadowSize, 0, GL_DEPTH_COMPONENT,
+                 GL_UNSIGNED_SHORT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glFramebufferTexture(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, m.depthTexture, 0);
+    glDrawBuffer(GL_NONE);  // No color buffer is drawn to.
+    glReadBuffer(GL_NONE);  // nor read: GL 3.3 counts a read buffer without attachment as incomplete
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        return std::string("the shadow-map framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status);
+    return "";
+}
+
+static void deleteShadowMap(ShadowMap& m) {
+    glDeleteFramebuffers(1, &m.FramebufferName);
+    glDeleteTextures(1, &m.depthTexture);
+    m = ShadowMap();
+}
+
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 16 - Shadows",
                  {ogl::cameraKnob(),
@@ -30,7 +64,7 @@ int main(int argc, char** argv) {
                                     "full: the lesson's fixes; simple: the first try, acne and all (visibility 0.5, "
                                     "no bias, no PCF, back faces culled: ignores --bias --cull --filter --early-bail)",
                                     {"full", "simple"}),
-                  ogl::Knob::number("shadow-size", 1024, "side of the square shadow map, in texels", 256, 4096),
+                  ogl::Knob::integer("shadow-size", 1024, "side of the square shadow map, in texels", 256, 4096),
                   ogl::Knob::choice("bias", "slope", "none, fixed (0.005) or slope (0.005*tan(theta), at most 0.01)",
                                     {"none", "fixed", "slope"}),
                   ogl::Knob::choice("cull", "front",
@@ -47,17 +81,10 @@ int main(int argc, char** argv) {
                   ogl::Knob::flag("early-bail", "poisson16 and stratified: 4 samples, and 16 only where those 4 "
                                                 "disagree (a shadow edge); no effect on the other filters"),
                   ogl::Knob::choice("shadows", "on", "off: no depth pass at all, everything lit", {"on", "off"}),
-                  ogl::Knob::flag("show-shadowmap", "draw the shadow map's depths in the bottom-left corner")});
+                  ogl::Knob::flag("show-shadowmap", "draw the shadow map's depths in the bottom-left corner "
+                                                    "(with --shadows on)"),
+                  ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
-    const bool simple = app.knob("variant") == "simple";
-    const bool shadows = app.knob("shadows") == "on";
-    const bool spot = app.knob("light") == "spot";
-    const bool showShadowmap = app.knobOn("show-shadowmap");
-    const std::string filter = app.knob("filter");
-    const double size = app.knobNumber("shadow-size");
-    if (size != std::floor(size)) return app.fail("--shadow-size takes a whole number of texels");
-    const int shadowSize = int(size);
-    if (showShadowmap && !shadows) return app.fail("--show-shadowmap needs --shadows on: there is no map to show");
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
     glEnable(GL_DEPTH_TEST);
@@ -68,20 +95,17 @@ int main(int argc, char** argv) {
     glGenVertexArrays(1, &VertexArrayID);
     glBindVertexArray(VertexArrayID);
 
-    GLuint programID = simple ? LoadShaders("ShadowMapping_SimpleVersion.vertexshader",
-                                            "ShadowMapping_SimpleVersion.fragmentshader")
-                              : LoadShaders("ShadowMapping.vertexshader", "ShadowMapping.fragmentshader");
-    GLuint depthProgramID = shadows ? LoadShaders("DepthRTT.vertexshader", "DepthRTT.fragmentshader") : 0;
-    GLuint quad_programID = showShadowmap ? LoadShaders("Passthrough.vertexshader", "SimpleTexture.fragmentshader") : 0;
-    if (!programID || (shadows && !depthProgramID) || (showShadowmap && !quad_programID))
-        return app.fail("cannot build the shader programs");
-    GLuint depthMatrixID = shadows ? glGetUniformLocation(depthProgramID, "depthMVP") : 0;
-    GLuint MatrixID = glGetUniformLocation(programID, "MVP");
-    GLuint ViewMatrixID = glGetUniformLocation(programID, "V");
-    GLuint ModelMatrixID = glGetUniformLocation(programID, "M");
-    GLuint DepthBiasID = glGetUniformLocation(programID, "DepthBiasMVP");
-    GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
-    GLuint ShadowMapID = glGetUniformLocation(programID, "shadowMap");
+    // The scene's shaders are compiled for the knobs that pick their code (a filter, a bias, the
+    // light's kind): one program per setting, built when first asked for, picked again when the
+    // knobs change. The text branches on nothing; our first version took these as uniforms,
+    // which made llvmpipe 3x slower.
+    ogl::ShaderVariants fullShaders("ShadowMapping.vertexshader", "ShadowMapping.fragmentshader");
+    ogl::ShaderVariants simpleShaders("ShadowMapping_SimpleVersion.vertexshader",
+                                      "ShadowMapping_SimpleVersion.fragmentshader");
+    GLuint depthProgramID = LoadShaders("DepthRTT.vertexshader", "DepthRTT.fragmentshader");
+    GLuint quad_programID = LoadShaders("Passthrough.vertexshader", "SimpleTexture.fragmentshader");
+    if (!depthProgramID || !quad_programID) return app.fail("cannot build the shader programs");
+    GLuint depthMatrixID = glGetUniformLocation(depthProgramID, "depthMVP");
 
     GLuint Texture = loadDDS("uvmap.DDS");
     if (!Texture) return app.fail("cannot load the texture");
@@ -109,113 +133,121 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indexBytes.size(), indexBytes.data(), GL_STATIC_DRAW);
 
-    // The shadow map: a framebuffer with only a depth texture. None of it with --shadows off.
-    GLuint FramebufferName = 0, depthTexture = 0, shadowSampler = 0, plainSampler = 0;
-    if (shadows) {
-        glGenFramebuffers(1, &FramebufferName);
-        glBindFramebuffer(GL_FRAMEBUFFER, FramebufferName);
-        // Depth texture. Slower than a depth buffer, but you can sample it later in your shader.
-        // 16 bits are usually plenty. (The text's call lacks the data argument: none, the depth
-        // pass fills it.)
-        glGenTextures(1, &depthTexture);
-        glBindTexture(GL_TEXTURE_2D, depthTexture);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, shadowSize, shadowSize, 0, GL_DEPTH_COMPONENT,
-                     GL_UNSIGNED_SHORT, nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        glFramebufferTexture(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, depthTexture, 0);
-        glDrawBuffer(GL_NONE);  // No color buffer is drawn to.
-        glReadBuffer(GL_NONE);  // nor read: GL 3.3 counts a read buffer without attachment as incomplete
-        GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-        if (status != GL_FRAMEBUFFER_COMPLETE)
-            return app.fail(std::string("the shadow-map framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status));
-
-        // Sampler objects say how the map is read, so one texture serves two readers. The text
-        // leaves out what sampler2DShadow needs: compare mode (the lookup compares the depth it
-        // is given with the texels' and returns the lit fraction), LEQUAL, and LINEAR filters for
-        // the hardware's 2x2 PCF (NEAREST for --filter hard: one texel, one comparison).
-        GLint filtering = filter == "hard" ? GL_NEAREST : GL_LINEAR;
-        glGenSamplers(1, &shadowSampler);
-        glSamplerParameteri(shadowSampler, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-        glSamplerParameteri(shadowSampler, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-        glSamplerParameteri(shadowSampler, GL_TEXTURE_MAG_FILTER, filtering);
-        glSamplerParameteri(shadowSampler, GL_TEXTURE_MIN_FILTER, filtering);
-        // Compare mode off: the raw depths, for the simple variant's own comparison and the debug
-        // view (upstream: "You have to disable GL_COMPARE_R_TO_TEXTURE above in order to see anything!").
-        glGenSamplers(1, &plainSampler);
-        glSamplerParameteri(plainSampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glSamplerParameteri(plainSampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        for (GLuint sampler : {shadowSampler, plainSampler}) {
-            glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-            glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        }
+    // Sampler objects say how the map is read, so one texture serves two readers. The text
+    // leaves out what sampler2DShadow needs: compare mode (the lookup compares the depth it is
+    // given with the texels' and returns the lit fraction), LEQUAL, and LINEAR filters for the
+    // hardware's 2x2 PCF (NEAREST for --filter hard: one texel, one comparison; set in the loop).
+    GLuint shadowSampler, plainSampler;
+    glGenSamplers(1, &shadowSampler);
+    glSamplerParameteri(shadowSampler, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glSamplerParameteri(shadowSampler, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    // Compare mode off: the raw depths, for the simple variant's own comparison and the debug
+    // view (upstream: "You have to disable GL_COMPARE_R_TO_TEXTURE above in order to see anything!").
+    glGenSamplers(1, &plainSampler);
+    glSamplerParameteri(plainSampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glSamplerParameteri(plainSampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    for (GLuint sampler : {shadowSampler, plainSampler}) {
+        glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     }
 
-    // The light, which does not move: its MVP is computed once. The directional light's box
-    // holds the whole room; the spot light's frustum is the text's "going further".
+    // The light does not move: its matrices change only with --light. The directional light's
+    // box holds the whole room; the spot light's frustum is the text's "going further".
     glm::vec3 lightInvDir = glm::vec3(0.5f, 2, 2);  // towards the light
     glm::vec3 lightPos(5, 20, 20);
-    glm::mat4 depthProjectionMatrix = glm::ortho<float>(-10, 10, -10, 10, -10, 20);
-    glm::mat4 depthViewMatrix = glm::lookAt(lightInvDir, glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
-    if (spot) {  // GLM now takes radians where the text's took degrees
-        depthProjectionMatrix = glm::perspective<float>(glm::radians(45.0f), 1.0f, 2.0f, 50.0f);
-        depthViewMatrix = glm::lookAt(lightPos, lightPos - lightInvDir, glm::vec3(0, 1, 0));
-    }
-    glm::mat4 depthModelMatrix = glm::mat4(1.0);
-    glm::mat4 depthMVP = depthProjectionMatrix * depthViewMatrix * depthModelMatrix;
     // Clip space [-1,1] to texture space [0,1]: halve, then add 0.5. GLM's constructor takes
     // columns, so the last four numbers are the translation column (the text's "last row").
     glm::mat4 biasMatrix(0.5, 0.0, 0.0, 0.0,
                          0.0, 0.5, 0.0, 0.0,
                          0.0, 0.0, 0.5, 0.0,
                          0.5, 0.5, 0.5, 1.0);
-    glm::mat4 depthBiasMVP = biasMatrix * depthMVP;
-
-    // What does not change between frames, set once.
-    glUseProgram(programID);
-    glUniformMatrix4fv(DepthBiasID, 1, GL_FALSE, &depthBiasMVP[0][0]);
-    glUniform3f(glGetUniformLocation(programID, "LightInvDirection_worldspace"), lightInvDir.x, lightInvDir.y, lightInvDir.z);
-    glUniform3f(glGetUniformLocation(programID, "LightPosition_worldspace"), lightPos.x, lightPos.y, lightPos.z);
-    glUniform1i(glGetUniformLocation(programID, "SpotLight"), spot);
-    glUniform3f(glGetUniformLocation(programID, "LightColor"), 1, 1, 1);
-    glUniform1f(glGetUniformLocation(programID, "LightPower"), 1.0f);  // upstream's, for a directional light
-    glUniform1i(glGetUniformLocation(programID, "Shadows"), shadows);
-    const std::string bias = app.knob("bias");
-    glUniform1i(glGetUniformLocation(programID, "BiasMode"), bias == "slope" ? 2 : bias == "fixed" ? 1 : 0);
-    glUniform1i(glGetUniformLocation(programID, "FilterMode"),
-                int(std::find(kFilters.begin(), kFilters.end(), filter) - kFilters.begin()));
-    glUniform1i(glGetUniformLocation(programID, "EarlyBail"), app.knobOn("early-bail"));
-    glUniform1i(TextureID, 0);
-    glUniform1i(ShadowMapID, 1);
-    // Culling of the depth pass; the scene pass always culls back faces.
-    const GLenum depthCull = simple || app.knob("cull") == "back" ? GL_BACK : GL_FRONT;
+    glm::mat4 depthMVP(1.0f), depthBiasMVP(1.0f);
 
     // The debug view's quad: 2 triangles covering clip space, drawn into a corner viewport.
     static const GLfloat g_quad_vertex_buffer_data[] = {
         -1.0f, -1.0f, 0.0f,  1.0f, -1.0f, 0.0f,  -1.0f, 1.0f, 0.0f,
         -1.0f,  1.0f, 0.0f,  1.0f, -1.0f, 0.0f,   1.0f, 1.0f, 0.0f,
     };
-    GLuint quad_vertexbuffer = 0;
-    if (showShadowmap) {
-        glGenBuffers(1, &quad_vertexbuffer);
-        glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
-        glBufferData(GL_ARRAY_BUFFER, sizeof(g_quad_vertex_buffer_data), g_quad_vertex_buffer_data, GL_STATIC_DRAW);
-        glUseProgram(quad_programID);
-        glUniform1i(glGetUniformLocation(quad_programID, "depthTexture"), 1);
-    }
+    GLuint quad_vertexbuffer;
+    glGenBuffers(1, &quad_vertexbuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(g_quad_vertex_buffer_data), g_quad_vertex_buffer_data, GL_STATIC_DRAW);
+    glUseProgram(quad_programID);
+    glUniform1i(glGetUniformLocation(quad_programID, "depthTexture"), 1);
 
+    ShadowMap shadowMap;
+    GLuint programID = 0, MatrixID = 0, ViewMatrixID = 0, ModelMatrixID = 0;
     while (app.frame()) {
+        const bool simple = app.knob("variant") == "simple";
+        const bool shadows = app.knob("shadows") == "on";
+        const bool spot = app.knob("light") == "spot";
+        const std::string filter = app.knob("filter");
+        const int shadowSize = int(app.knobNumber("shadow-size"));
+        if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
+
+        // What the knobs rebuild, when they change (the first frame too).
+        if (app.changed({"shadows", "shadow-size"})) {
+            deleteShadowMap(shadowMap);
+            std::string error = shadows ? makeShadowMap(shadowMap, shadowSize) : "";
+            if (!error.empty()) {
+                app.fail(error);
+                break;
+            }
+        }
+        if (app.changed("light")) {  // GLM now takes radians where the text's took degrees
+            glm::mat4 depthProjectionMatrix = glm::ortho<float>(-10, 10, -10, 10, -10, 20);
+            glm::mat4 depthViewMatrix = glm::lookAt(lightInvDir, glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+            if (spot) {
+                depthProjectionMatrix = glm::perspective<float>(glm::radians(45.0f), 1.0f, 2.0f, 50.0f);
+                depthViewMatrix = glm::lookAt(lightPos, lightPos - lightInvDir, glm::vec3(0, 1, 0));
+            }
+            glm::mat4 depthModelMatrix = glm::mat4(1.0);
+            depthMVP = depthProjectionMatrix * depthViewMatrix * depthModelMatrix;
+            depthBiasMVP = biasMatrix * depthMVP;
+        }
+        if (app.changed("filter")) {
+            GLint filtering = filter == "hard" ? GL_NEAREST : GL_LINEAR;
+            glSamplerParameteri(shadowSampler, GL_TEXTURE_MAG_FILTER, filtering);
+            glSamplerParameteri(shadowSampler, GL_TEXTURE_MIN_FILTER, filtering);
+        }
+        if (app.changed({"variant", "shadows", "light", "filter", "bias", "early-bail"})) {
+            // The program for these settings (see ShadowMapping.fragmentshader), with its uniforms.
+            const std::string bias = app.knob("bias");
+            ogl::Defines defines = {{"SHADOWS", shadows}, {"SPOT_LIGHT", spot}};
+            if (!simple) {
+                defines.push_back({"FILTER", int(std::find(kFilters.begin(), kFilters.end(), filter) - kFilters.begin())});
+                defines.push_back({"BIAS", bias == "slope" ? 2 : bias == "fixed" ? 1 : 0});
+                defines.push_back({"EARLY_BAIL", app.knobOn("early-bail")});
+            }
+            programID = (simple ? simpleShaders : fullShaders).get(defines);
+            if (!programID) {
+                app.fail("cannot build the shader program");
+                break;
+            }
+            MatrixID = glGetUniformLocation(programID, "MVP");
+            ViewMatrixID = glGetUniformLocation(programID, "V");
+            ModelMatrixID = glGetUniformLocation(programID, "M");
+            glUseProgram(programID);
+            glUniformMatrix4fv(glGetUniformLocation(programID, "DepthBiasMVP"), 1, GL_FALSE, &depthBiasMVP[0][0]);
+            glUniform3f(glGetUniformLocation(programID, "LightInvDirection_worldspace"), lightInvDir.x, lightInvDir.y,
+                        lightInvDir.z);
+            glUniform3f(glGetUniformLocation(programID, "LightPosition_worldspace"), lightPos.x, lightPos.y, lightPos.z);
+            glUniform3f(glGetUniformLocation(programID, "LightColor"), 1, 1, 1);
+            glUniform1f(glGetUniformLocation(programID, "LightPower"), 1.0f);  // upstream's, for a directional light
+            glUniform1i(glGetUniformLocation(programID, "myTextureSampler"), 0);
+            glUniform1i(glGetUniformLocation(programID, "shadowMap"), 1);
+        }
+
         if (shadows) {
             auto pass = app.pass("shadow");
             // Render to our framebuffer, all of the shadow map.
-            glBindFramebuffer(GL_FRAMEBUFFER, FramebufferName);
+            glBindFramebuffer(GL_FRAMEBUFFER, shadowMap.FramebufferName);
             glViewport(0, 0, shadowSize, shadowSize);
             glClear(GL_DEPTH_BUFFER_BIT);
             // --cull front: only the faces turned away from the light go into the map, a thick
             // wall's depth from its lit side, so lit surfaces never compare with themselves.
-            glCullFace(depthCull);
+            // (The simple variant culls back faces, as the text's first try.)
+            glCullFace(simple || app.knob("cull") == "back" ? GL_BACK : GL_FRONT);
             glUseProgram(depthProgramID);
             glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &depthMVP[0][0]);
             glEnableVertexAttribArray(0);
@@ -246,7 +278,7 @@ int main(int argc, char** argv) {
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, Texture);
             glActiveTexture(GL_TEXTURE1);  // the shadow map, read through the sampler the shader expects
-            glBindTexture(GL_TEXTURE_2D, depthTexture);
+            glBindTexture(GL_TEXTURE_2D, shadowMap.depthTexture);
             glBindSampler(1, simple ? plainSampler : shadowSampler);
 
             glEnableVertexAttribArray(0);
@@ -264,7 +296,7 @@ int main(int argc, char** argv) {
             glDisableVertexAttribArray(1);
             glDisableVertexAttribArray(2);
         }
-        if (showShadowmap) {
+        if (shadows && app.knobOn("show-shadowmap")) {
             auto pass = app.pass("debug");
             // The map in the bottom-left corner, over the scene (no depth test), through the
             // sampler without compare mode.
@@ -282,16 +314,16 @@ int main(int argc, char** argv) {
         }
     }
 
+    deleteShadowMap(shadowMap);
     glDeleteSamplers(1, &shadowSampler);
     glDeleteSamplers(1, &plainSampler);
-    glDeleteFramebuffers(1, &FramebufferName);
-    glDeleteTextures(1, &depthTexture);
     glDeleteBuffers(1, &quad_vertexbuffer);
     glDeleteBuffers(1, &vertexbuffer);
     glDeleteBuffers(1, &uvbuffer);
     glDeleteBuffers(1, &normalbuffer);
     glDeleteBuffers(1, &elementbuffer);
-    glDeleteProgram(programID);
+    fullShaders.deleteAll();
+    simpleShaders.deleteAll();
     glDeleteProgram(depthProgramID);
     glDeleteProgram(quad_programID);
     glDeleteTextures(1, &Texture);

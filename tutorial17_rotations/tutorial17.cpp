@@ -4,6 +4,8 @@
 // AntTweakBar panels are the knobs below.
 #include <GL/glew.h>
 
+#include <cstdio>
+
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -23,12 +25,13 @@ using namespace glm;
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 17 - Rotations",
                  {ogl::Knob::vec3("euler", "0,0,0",
-                                  "Suzanne #1's starting Euler angles x,y,z in degrees (eulerAngleYXZ: Z, then X, then Y)"),
+                                  "Suzanne #1's Euler angles x,y,z in degrees (eulerAngleYXZ: Z, then X, then Y)", -360, 360),
                   ogl::Knob::vec3("quat-euler", "0,0,0",
-                                  "Suzanne #2's starting orientation from Euler degrees (quat(vec3): X, then Y, then Z)"),
+                                  "Suzanne #2's orientation from Euler degrees (quat(vec3): X, then Y, then Z)", -360, 360),
                   ogl::Knob::choice("look-at", "on", "Suzanne #2 turns toward #1 (the demo's \"Use LookAt\")", {"on", "off"}),
                   ogl::Knob::number("turn-speed", 1.0, "how fast #2 may turn, in radians per second", 0, 100),
-                  ogl::Knob::number("spin", 3.14159265 / 2.0, "the yaw speed of #1, in radians per second", -100, 100)});
+                  ogl::Knob::number("spin", 3.14159265 / 2.0, "the yaw speed of #1, in radians per second", -100, 100),
+                  ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -86,16 +89,13 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indexBytes.size(), indexBytes.data(), GL_STATIC_DRAW);
 
-    // Suzanne #1: a position and Euler angles (radians inside, degrees on the command line).
+    // Suzanne #1: a position and Euler angles (radians inside, degrees on the command line);
+    // Suzanne #2: a position and a quaternion. Both orientations are set from their knobs on
+    // the first frame and whenever the knobs change (the original demo's tweak bar: the overlay).
     vec3 gPosition1(-1.5f, 0.0f, 0.0f);
-    vec3 gOrientation1 = radians(app.knobVec3("euler"));
-    // Suzanne #2: a position and a quaternion. The text's quat(EulerAngles) takes radians,
-    // though its example passes 90 and 45 (lessons.md L17).
+    vec3 gOrientation1(0.0f);
     vec3 gPosition2(1.5f, 0.0f, 0.0f);
-    quat gOrientation2 = quat(radians(app.knobVec3("quat-euler")));
-    bool gLookAtOther = app.knobOn("look-at");
-    float turnSpeed = float(app.knobNumber("turn-speed"));
-    float spin = float(app.knobNumber("spin"));
+    quat gOrientation2(1.0f, 0.0f, 0.0f, 0.0f);
 
     vec3 lightPos(4, 4, 4);
 
@@ -108,6 +108,13 @@ int main(int argc, char** argv) {
     };
 
     while (app.frame()) {
+        if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
+        if (app.changed("euler")) gOrientation1 = radians(app.knobVec3("euler"));
+        // The text's quat(EulerAngles) takes radians, though its example passes 90 and 45 (lessons.md L17).
+        if (app.changed("quat-euler")) gOrientation2 = quat(radians(app.knobVec3("quat-euler")));
+        bool gLookAtOther = app.knobOn("look-at");
+        float turnSpeed = float(app.knobNumber("turn-speed"));
+        float spin = float(app.knobNumber("spin"));
         auto pass = app.pass("scene");  // timed with --stats and --benchmark
         float deltaTime = float(app.deltaTime());  // simulated headless, so runs repeat exactly
 
@@ -163,6 +170,17 @@ int main(int argc, char** argv) {
         glDisableVertexAttribArray(0);
         glDisableVertexAttribArray(1);
         glDisableVertexAttribArray(2);
+
+        // The tweak bar's read-outs: #2's orientation shown as the quaternion it is.
+        if (app.uiShown()) {
+            char text[96];
+            std::snprintf(text, sizeof text, "w %.3f  x %.3f  y %.3f  z %.3f", gOrientation2.w, gOrientation2.x,
+                          gOrientation2.y, gOrientation2.z);
+            app.showValue("#2 quaternion", text);
+            vec3 d = degrees(gOrientation1);
+            std::snprintf(text, sizeof text, "%.1f, %.1f, %.1f", d.x, d.y, d.z);
+            app.showValue("#1 Euler angles now", text);
+        }
     }
 
     glDeleteBuffers(1, &vertexbuffer);

@@ -4,6 +4,7 @@
 #include <GL/glew.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include <glm/glm.hpp>
@@ -32,34 +33,48 @@ static GLuint makeBuffer(GLsizeiptr size, const void* data, GLenum usage) {
     return buffer;
 }
 
-static int billboards(ogl::App& app) {
-    GLuint programID = LoadShaders("Billboard.vertexshader", "Billboard.fragmentshader");
-    GLuint cubeProgramID = LoadShaders("TransformVertexShader.vertexshader", "ColorFragmentShader.fragmentshader");
-    if (!programID || !cubeProgramID) return app.fail("cannot build the shader programs");
-    GLuint CameraRight_worldspace_ID = glGetUniformLocation(programID, "CameraRight_worldspace");
-    GLuint CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
-    GLuint ViewProjMatrixID = glGetUniformLocation(programID, "VP");
-    GLuint BillboardPosID = glGetUniformLocation(programID, "BillboardPos");
-    GLuint BillboardSizeID = glGetUniformLocation(programID, "BillboardSize");
-    GLuint BillboardModeID = glGetUniformLocation(programID, "BillboardMode");
-    GLuint LifeLevelID = glGetUniformLocation(programID, "LifeLevel");
-    GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
-    GLuint MatrixID = glGetUniformLocation(cubeProgramID, "MVP");
+// The first half of the lesson: the health bar. Made when --variant billboards starts, one frame
+// drawn by draw(), deleted when the variant changes or the lesson ends.
+struct Billboards {
+    ogl::ShaderVariants billboardShaders{"Billboard.vertexshader", "Billboard.fragmentshader"};
+    GLuint programID = 0, cubeProgramID = 0, Texture = 0;
+    GLuint vertexbuffer = 0, colorbuffer = 0, billboard_vertex_buffer = 0;
+    GLuint CameraRight_worldspace_ID, CameraUp_worldspace_ID, ViewProjMatrixID, BillboardPosID, BillboardSizeID,
+        LifeLevelID, TextureID, MatrixID;
+    int mode = 0;
 
-    GLuint Texture = loadDDS("ExampleBillboard.DDS");
-    if (!Texture) return app.fail("cannot load the texture");
+    bool make(ogl::App& app) {
+        cubeProgramID = LoadShaders("TransformVertexShader.vertexshader", "ColorFragmentShader.fragmentshader");
+        Texture = loadDDS("ExampleBillboard.DDS");
+        if (!cubeProgramID || !Texture) return false;
+        MatrixID = glGetUniformLocation(cubeProgramID, "MVP");
+        // Lesson 4's cube with random vertex colours from --seed.
+        GLfloat g_color_buffer_data[12 * 3 * 3];
+        std::mt19937 rng(app.seed());
+        for (GLfloat& c : g_color_buffer_data) c = float(rng() >> 8) * (1.0f / 16777216.0f);
+        vertexbuffer = makeBuffer(sizeof(ogl::cube::g_vertex_buffer_data), ogl::cube::g_vertex_buffer_data, GL_STATIC_DRAW);
+        colorbuffer = makeBuffer(sizeof(g_color_buffer_data), g_color_buffer_data, GL_STATIC_DRAW);
+        billboard_vertex_buffer = makeBuffer(sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
+        return true;
+    }
 
-    // Lesson 4's cube with random vertex colours from --seed.
-    GLfloat g_color_buffer_data[12 * 3 * 3];
-    std::mt19937 rng(app.seed());
-    for (GLfloat& c : g_color_buffer_data) c = float(rng() >> 8) * (1.0f / 16777216.0f);
-    GLuint vertexbuffer =
-        makeBuffer(sizeof(ogl::cube::g_vertex_buffer_data), ogl::cube::g_vertex_buffer_data, GL_STATIC_DRAW);
-    GLuint colorbuffer = makeBuffer(sizeof(g_color_buffer_data), g_color_buffer_data, GL_STATIC_DRAW);
-    GLuint billboard_vertex_buffer = makeBuffer(sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
+    // The shader's code path for the solution, compiled in (see Billboard.vertexshader).
+    bool pickShader(const std::string& solution) {
+        mode = solution == "fixed" ? 1 : solution == "2d" ? 2 : 0;
+        programID = billboardShaders.get({{"BILLBOARD_MODE", mode}});
+        if (!programID) return false;
+        CameraRight_worldspace_ID = glGetUniformLocation(programID, "CameraRight_worldspace");
+        CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
+        ViewProjMatrixID = glGetUniformLocation(programID, "VP");
+        BillboardPosID = glGetUniformLocation(programID, "BillboardPos");
+        BillboardSizeID = glGetUniformLocation(programID, "BillboardSize");
+        LifeLevelID = glGetUniformLocation(programID, "LifeLevel");
+        TextureID = glGetUniformLocation(programID, "myTextureSampler");
+        return true;
+    }
 
-    const std::string solution = app.knob("billboard");
-    while (app.frame()) {
+    void draw(ogl::App& app) {
+        const std::string solution = app.knob("billboard");
         auto pass = app.pass("scene");
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         computeMatricesFromInputs();
@@ -85,7 +100,6 @@ static int billboards(ogl::App& app) {
         // The camera's right and up in world space: the view matrix's first two rows.
         glm::vec3 CameraRight_worldspace(ViewMatrix[0][0], ViewMatrix[1][0], ViewMatrix[2][0]);
         glm::vec3 CameraUp_worldspace(ViewMatrix[0][1], ViewMatrix[1][1], ViewMatrix[2][1]);
-        int mode = 0;
         if (solution == "vertical") {  // solution 4: turn about the world's Y axis only
             CameraRight_worldspace =
                 ogl::verticalBillboardRight(BillboardPos, ogl::controls().position, CameraRight_worldspace);
@@ -94,10 +108,9 @@ static int billboards(ogl::App& app) {
             // Screen-space solutions: nothing to draw for a centre behind the camera. The text
             // divides by w, then tests z < 0, which lets points behind the camera through.
             glm::vec2 ndc;
-            if (!ogl::billboardScreenPosition(ViewProjectionMatrix, BillboardPos, ndc)) continue;
+            if (!ogl::billboardScreenPosition(ViewProjectionMatrix, BillboardPos, ndc)) return;
             // A constant size in pixels: half the texture's 256x32.
             BillboardSize = glm::vec2(2.0f * 128.0f / float(app.width()), 2.0f * 16.0f / float(app.height()));
-            mode = solution == "fixed" ? 1 : 2;
             if (mode == 2) BillboardPos = glm::vec3(ndc, 0.0f);
         }
         float LifeLevel = float(std::sin(app.time()) * 0.1 + 0.7);
@@ -113,7 +126,6 @@ static int billboards(ogl::App& app) {
         glUniform3fv(CameraUp_worldspace_ID, 1, &CameraUp_worldspace[0]);
         glUniform3fv(BillboardPosID, 1, &BillboardPos[0]);
         glUniform2fv(BillboardSizeID, 1, &BillboardSize[0]);
-        glUniform1i(BillboardModeID, mode);
         glUniform1f(LifeLevelID, LifeLevel);
         glUniformMatrix4fv(ViewProjMatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
         glBindBuffer(GL_ARRAY_BUFFER, billboard_vertex_buffer);
@@ -124,55 +136,70 @@ static int billboards(ogl::App& app) {
         glEnable(GL_DEPTH_TEST);
     }
 
-    for (GLuint buffer : {vertexbuffer, colorbuffer, billboard_vertex_buffer}) glDeleteBuffers(1, &buffer);
-    glDeleteProgram(programID);
-    glDeleteProgram(cubeProgramID);
-    glDeleteTextures(1, &Texture);
-    return 0;
-}
+    void destroy() {
+        for (GLuint buffer : {vertexbuffer, colorbuffer, billboard_vertex_buffer}) glDeleteBuffers(1, &buffer);
+        billboardShaders.deleteAll();
+        glDeleteProgram(cubeProgramID);
+        glDeleteTextures(1, &Texture);
+    }
+};
 
-static int particles(ogl::App& app) {
-    ogl::ParticleSettings settings;
-    settings.maxParticles = int(app.knobNumber("max-particles"));
-    settings.rate = app.knobNumber("rate");
-    settings.gravity = float(app.knobNumber("gravity"));
-    settings.seed = app.seed();
-    ogl::ParticleSort sort = ogl::ParticleSort::Fast;
-    ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
-    const int MaxParticles = settings.maxParticles;
-    ogl::ParticleSystem ParticlesContainer(settings);
+// The second half: the fountain.
+struct Particles {
+    std::unique_ptr<ogl::ParticleSystem> ParticlesContainer;
+    GLuint programID = 0, Texture = 0;
+    GLuint billboard_vertex_buffer = 0, particles_position_buffer = 0, particles_color_buffer = 0;
+    GLuint CameraRight_worldspace_ID, CameraUp_worldspace_ID, ViewProjMatrixID, TextureID;
 
-    GLuint programID = LoadShaders("Particle.vertexshader", "Particle.fragmentshader");
-    if (!programID) return app.fail("cannot build the shader program");
-    GLuint CameraRight_worldspace_ID = glGetUniformLocation(programID, "CameraRight_worldspace");
-    GLuint CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
-    GLuint ViewProjMatrixID = glGetUniformLocation(programID, "VP");
-    GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
-    GLuint Texture = loadDDS("particle.DDS");
-    if (!Texture) return app.fail("cannot load the texture");
+    bool make(ogl::App& app) {
+        ogl::ParticleSettings settings;
+        settings.maxParticles = int(app.knobNumber("max-particles"));
+        settings.rate = app.knobNumber("rate");
+        settings.gravity = float(app.knobNumber("gravity"));
+        settings.seed = app.seed();
+        ParticlesContainer = std::make_unique<ogl::ParticleSystem>(settings);
 
-    // The quad, shared by every instance; then one x,y,z,size and one r,g,b,a per particle,
-    // allocated empty (NULL) and streamed every frame.
-    GLuint billboard_vertex_buffer = makeBuffer(sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
-    GLuint particles_position_buffer = makeBuffer(MaxParticles * 4 * sizeof(GLfloat), NULL, GL_STREAM_DRAW);
-    GLuint particles_color_buffer = makeBuffer(MaxParticles * 4 * sizeof(GLubyte), NULL, GL_STREAM_DRAW);
+        programID = LoadShaders("Particle.vertexshader", "Particle.fragmentshader");
+        Texture = loadDDS("particle.DDS");
+        if (!programID || !Texture) return false;
+        CameraRight_worldspace_ID = glGetUniformLocation(programID, "CameraRight_worldspace");
+        CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
+        ViewProjMatrixID = glGetUniformLocation(programID, "VP");
+        TextureID = glGetUniformLocation(programID, "myTextureSampler");
 
-    // The attributes, once: the VAO keeps them, and orphaning keeps the buffers' names.
-    glEnableVertexAttribArray(0);
-    glBindBuffer(GL_ARRAY_BUFFER, billboard_vertex_buffer);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-    glEnableVertexAttribArray(1);
-    glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);  // x + y + z + size => 4
-    glEnableVertexAttribArray(2);
-    glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
-    // normalized: the unsigned char[4] arrives in the shader as a vec4 in 0..1
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)0);
-    glVertexAttribDivisor(0, 0);  // particles vertices : always reuse the same 4 vertices -> 0
-    glVertexAttribDivisor(1, 1);  // positions : one per quad (its center) -> 1
-    glVertexAttribDivisor(2, 1);  // color : one per quad -> 1
+        // The quad, shared by every instance; then one x,y,z,size and one r,g,b,a per particle,
+        // streamed every frame (sized there: --max-particles may change).
+        billboard_vertex_buffer = makeBuffer(sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
+        particles_position_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
+        particles_color_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
 
-    while (app.frame()) {
+        // The attributes, once: the VAO keeps them, and orphaning keeps the buffers' names.
+        glEnableVertexAttribArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, billboard_vertex_buffer);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glEnableVertexAttribArray(1);
+        glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
+        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);  // x + y + z + size => 4
+        glEnableVertexAttribArray(2);
+        glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
+        // normalized: the unsigned char[4] arrives in the shader as a vec4 in 0..1
+        glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)0);
+        glVertexAttribDivisor(0, 0);  // particles vertices : always reuse the same 4 vertices -> 0
+        glVertexAttribDivisor(1, 1);  // positions : one per quad (its center) -> 1
+        glVertexAttribDivisor(2, 1);  // color : one per quad -> 1
+        return true;
+    }
+
+    void draw(ogl::App& app) {
+        ogl::ParticleSystem& container = *ParticlesContainer;
+        // The cheap knobs, each frame; a new size keeps the particles alive.
+        if (app.changed("max-particles")) container.resize(int(app.knobNumber("max-particles")));
+        container.setRate(app.knobNumber("rate"));
+        container.setGravity(float(app.knobNumber("gravity")));
+        ogl::ParticleSort sort = ogl::ParticleSort::Fast;
+        ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
+        const int MaxParticles = container.MaxParticles();
+
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         double delta = app.deltaTime();
         computeMatricesFromInputs();
@@ -181,30 +208,29 @@ static int particles(ogl::App& app) {
         glm::mat4 ViewProjectionMatrix = getProjectionMatrix() * ViewMatrix;
 
         // Nothing alive and nothing to spawn: no particle work at all.
-        if (ParticlesContainer.ParticlesCount() == 0 && ParticlesContainer.rate() == 0) continue;
+        if (container.ParticlesCount() == 0 && container.rate() == 0) return;
         {
             auto pass = app.pass("particles.sim");
-            ParticlesContainer.simulate(delta, CameraPosition);
+            container.simulate(delta, CameraPosition);
         }
-        int ParticlesCount = ParticlesContainer.ParticlesCount();
-        if (ParticlesCount == 0) continue;
+        int ParticlesCount = container.ParticlesCount();
+        if (ParticlesCount == 0) return;
         if (sort != ogl::ParticleSort::None) {  // far to near, before the upload: this frame's order
             auto pass = app.pass("particles.sort");
-            ParticlesContainer.sort(sort);
+            container.sort(sort);
         }
         {
             auto pass = app.pass("particles.upload");
-            ParticlesContainer.fillBuffers();
+            container.fillBuffers();
             // Buffer orphaning: a fresh store each frame, so the driver need not wait for the GPU
             // to finish drawing the last one (http://www.opengl.org/wiki/Buffer_Object_Streaming).
             glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
             glBufferData(GL_ARRAY_BUFFER, MaxParticles * 4 * sizeof(GLfloat), NULL, GL_STREAM_DRAW);
             glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLfloat) * 4,
-                            ParticlesContainer.g_particule_position_size_data());
+                            container.g_particule_position_size_data());
             glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
             glBufferData(GL_ARRAY_BUFFER, MaxParticles * 4 * sizeof(GLubyte), NULL, GL_STREAM_DRAW);
-            glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLubyte) * 4,
-                            ParticlesContainer.g_particule_color_data());
+            glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLubyte) * 4, container.g_particule_color_data());
         }
         auto pass = app.pass("particles.draw");
         glEnable(GL_BLEND);
@@ -221,14 +247,21 @@ static int particles(ogl::App& app) {
         // ParticlesCount instances of the 4-vertex strip: like that many glDrawArrays, but faster.
         glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, ParticlesCount);
         glDepthMask(GL_TRUE);  // glClear writes depth only through the mask
+        glDisable(GL_BLEND);
     }
 
-    for (GLuint buffer : {billboard_vertex_buffer, particles_position_buffer, particles_color_buffer})
-        glDeleteBuffers(1, &buffer);
-    glDeleteProgram(programID);
-    glDeleteTextures(1, &Texture);
-    return 0;
-}
+    void destroy() {
+        for (int attribute : {0, 1, 2}) {
+            glVertexAttribDivisor(GLuint(attribute), 0);
+            glDisableVertexAttribArray(GLuint(attribute));
+        }
+        for (GLuint buffer : {billboard_vertex_buffer, particles_position_buffer, particles_color_buffer})
+            glDeleteBuffers(1, &buffer);
+        glDeleteProgram(programID);
+        glDeleteTextures(1, &Texture);
+        ParticlesContainer.reset();
+    }
+};
 
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 18 - Billboards and particles",
@@ -238,12 +271,12 @@ int main(int argc, char** argv) {
                                     "billboards: 2d (screen position from the CPU), 3d (faces the camera), "
                                     "fixed (constant pixel size), vertical (turns about Y only)",
                                     {"2d", "3d", "fixed", "vertical"}),
-                  ogl::Knob::number("max-particles", 100000, "particles: container size", 1, 1e7),
+                  ogl::Knob::integer("max-particles", 100000, "particles: container size", 1, 10000000),
                   ogl::Knob::number("rate", 10000, "particles: new ones a second, at most 16 ms worth a frame", 0, 1e7),
                   ogl::Knob::number("gravity", -9.81, "particles: g along y (they fall with g/2)", -1e3, 1e3),
                   ogl::Knob::choice("sort", "fast", "particles: far-to-near sort: std::sort, radix sort, or none",
                                     {"std", "fast", "none"}),
-                  ogl::cameraKnob()});
+                  ogl::cameraKnob(), ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -254,8 +287,32 @@ int main(int argc, char** argv) {
     glGenVertexArrays(1, &VertexArrayID);
     glBindVertexArray(VertexArrayID);
 
-    if (app.knob("variant") == "billboards") billboards(app);
-    else particles(app);
+    // One half of the lesson at a time; --variant switches between them while it runs.
+    Billboards billboards;
+    Particles particles;
+    while (app.frame()) {
+        const bool billboard = app.knob("variant") == "billboards";
+        if (app.changed("variant")) {
+            billboards.destroy();
+            particles.destroy();
+            billboards = Billboards();
+            particles = Particles();
+            if (!(billboard ? billboards.make(app) : particles.make(app))) {
+                app.fail("cannot make the " + app.knob("variant"));
+                break;
+            }
+        }
+        if (billboard && app.changed({"variant", "billboard"}) && !billboards.pickShader(app.knob("billboard"))) {
+            app.fail("cannot build the billboard's shader program");
+            break;
+        }
+        GLuint texture = billboard ? billboards.Texture : particles.Texture;
+        if (app.changed({"variant", "texture-filter"}) && !ogl::setTextureFilter(app, texture)) break;
+        if (billboard) billboards.draw(app);
+        else particles.draw(app);
+    }
+    billboards.destroy();
+    particles.destroy();
 
     glDeleteVertexArrays(1, &VertexArrayID);
     return app.exitCode();

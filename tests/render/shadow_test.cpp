@@ -290,12 +290,14 @@ TEST(Tutorial16Shadows, StatsShowTheShadowPassOnlyWhenThereAreShadows) {
     for (const Names& f : frames) EXPECT_EQ(f, (Names{"shadow", "scene", "debug"}));
 }
 
-TEST(Tutorial16Shadows, ConflictingOrMalformedKnobsFailClearly) {
-    LessonRun noMap = runCommand(lessonPath(kLesson) + " --backend egl --shadows off --show-shadowmap");
-    EXPECT_EQ(noMap.exitCode, 1);
-    EXPECT_NE(noMap.output.find("--show-shadowmap needs --shadows on"), std::string::npos) << noMap.output;
+TEST(Tutorial16Shadows, MalformedKnobsFailClearlyAndAMapThatIsOffIsNotShown) {
+    // Knobs change while the lesson runs, so --show-shadowmap with the shadows off is no error:
+    // there is no map, so nothing is shown and no debug pass runs.
+    LessonRun noMap = runCommand(lessonPath(kLesson) + " --backend egl --shadows off --show-shadowmap --stats --frames 3");
+    EXPECT_EQ(noMap.exitCode, 0) << noMap.output;
+    for (const auto& f : passesPerFrame(noMap.output)) EXPECT_EQ(f, (std::vector<std::string>{"scene"})) << noMap.output;
     LessonRun fraction = runCommand(lessonPath(kLesson) + " --backend egl --shadow-size 1000.5");
-    EXPECT_EQ(fraction.exitCode, 1);
+    EXPECT_EQ(fraction.exitCode, 2);
     EXPECT_NE(fraction.output.find("whole number"), std::string::npos) << fraction.output;
     LessonRun tooBig = runCommand(lessonPath(kLesson) + " --backend egl --shadow-size 8192");
     EXPECT_EQ(tooBig.exitCode, 2) << tooBig.output;

@@ -175,5 +175,5 @@ TEST(Controls, CameraPoseFlag) {
     EXPECT_FALSE(c.setPose("a,b,c,d,e"));
     auto parsed = ogl::parseArgs({"--camera", "0,0"}, {ogl::cameraKnob()}, false);
     EXPECT_FALSE(parsed.ok);
-    EXPECT_NE(parsed.error.find("--camera expects start pose"), std::string::npos) << parsed.error;
+    EXPECT_NE(parsed.error.find("--camera expects the pose x,y,z,yaw,pitch"), std::string::npos) << parsed.error;
 }

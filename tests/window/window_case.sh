@@ -20,7 +20,7 @@ export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
 rc=0
 # 1/60 to 17 digits: the same double as the headless default.
 timeout 300 xvfb-run -a -s "-screen 0 1280x1024x24" \
-  "$build/$lesson/$lesson" --backend window --msaa 0 --size 512x384 --dt 0.016666666666666666 "${frames[@]}" \
+  "$build/$lesson/$lesson" --backend window --ui off --msaa 0 --size 512x384 --dt 0.016666666666666666 "${frames[@]}" \
   --verbose --screenshot "$png" "$@" >"$log" 2>&1 || rc=$?
 [ "$rc" -eq 0 ] || fail "exit status $rc"
 grep -q '^backend: window' "$log" || fail "not the window backend"

@@ -81,10 +81,10 @@ int coveredWidth(const ogl::Image& image) {
     return hi < lo ? 0 : hi - lo + 1;
 }
 
-// Window flags every test uses: the golden size, no MSAA, frames reported (the waits count
-// them), context details printed.
+// Window flags every test uses: the golden size, no MSAA, no overlay (it has tests of its own),
+// frames reported (the waits count them), context details printed.
 std::string windowFlags(const std::string& more) {
-    return std::string("--size 512x384 --msaa 0 --stats --verbose ") + more;
+    return std::string("--size 512x384 --msaa 0 --ui off --stats --verbose ") + more;
 }
 
 struct Session {
@@ -313,7 +313,7 @@ TEST_P(WindowMsaa, DefaultFourSamplesMatchHeadlessFourSamples) {
     ASSERT_TRUE(s.x.ok());
     std::string flags = std::string("--frames 3 --dt ") + kDt;
     WindowLesson lesson(s.x, lessonPath(GetParam()),
-                        "--size 512x384 --verbose --screenshot final.png " + flags, s.dir);
+                        "--size 512x384 --ui off --verbose --screenshot final.png " + flags, s.dir);
     ASSERT_EQ(lesson.waitExit(), 0) << lesson.log();
     EXPECT_NE(lesson.log().find("msaa 4"), std::string::npos) << lesson.log();
     EXPECT_EQ(lesson.log().find("GL error"), std::string::npos) << lesson.log();
@@ -343,8 +343,138 @@ TEST(WindowVsync, OnByDefaultOffWhenAskedOrMeasuring) {
                           Want{"--benchmark --frames 3 --warmup 1", "vsync: off"},
                           Want{"--benchmark --frames 3 --warmup 1 --vsync on", "vsync: on"}}) {
         WindowLesson lesson(s.x, lessonPath("tutorial02_red_triangle"),
-                            "--size 64x64 --frames 3 --verbose " + w.flags, s.dir);
+                            "--size 64x64 --frames 3 --ui off --verbose " + w.flags, s.dir);
         ASSERT_EQ(lesson.waitExit(), 0) << lesson.log();
         EXPECT_NE(lesson.log().find(w.line), std::string::npos) << w.flags << "\n" << lesson.log();
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The overlay in a window (shown by default): clicks change knobs through it, F1 hides it (and
+// its pass), and only a right-button drag begun outside it turns the camera.
+
+namespace {
+
+struct Box {
+    int x = 0, y = 0, w = 0, h = 0;
+};
+
+// "ui: --NAME widget at X,Y WxH" (or "ui: window at ..." for NAME == "window"), printed by
+// --verbose once the overlay's layout has settled.
+bool overlayBox(const std::string& log, const std::string& name, Box& b) {
+    std::string key = name == "window" ? "ui: window at " : "ui: --" + name + " widget at ";
+    size_t at = log.find(key);
+    return at != std::string::npos &&
+           std::sscanf(log.c_str() + at + key.size(), "%d,%d %dx%d", &b.x, &b.y, &b.w, &b.h) == 4;
+}
+
+// The golden rule, over the columns from x0 on (right of the overlay).
+::testing::AssertionResult sameRightOf(int x0, const ogl::Image& a, const ogl::Image& b) {
+    if (a.width != b.width || a.height != b.height) return ::testing::AssertionFailure() << "sizes differ";
+    size_t failing = 0, pixels = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = x0; x < a.width; ++x, ++pixels)
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c])) > 8) {
+                    ++failing;
+                    break;
+                }
+    if (double(failing) > 0.001 * double(pixels))
+        return ::testing::AssertionFailure() << failing << " of " << pixels << " pixels differ";
+    return ::testing::AssertionSuccess();
+}
+
+std::string lastWrote(const std::string& log) {
+    size_t at = log.rfind("wrote ");
+    return log.substr(at + 6, log.find('\n', at) - at - 6);
+}
+
+}  // namespace
+
+TEST(WindowOverlay, AClickOnACheckboxChangesTheKnobAndTheImageAndF1HidesIt) {
+    Session s;
+    ASSERT_TRUE(s.x.ok());
+    const std::string pose = "--camera 11,7,3,-110,-32 --dt 0";
+    WindowLesson lesson(s.x, lessonPath("tutorial16_shadowmaps"), "--size 1024x768 --msaa 0 --stats --verbose " + pose,
+                        s.dir);
+    ASSERT_TRUE(lesson.waitFor("ui: window at")) << lesson.log();
+    Box box;
+    ASSERT_TRUE(overlayBox(lesson.log(), "show-shadowmap", box)) << lesson.log();
+    // The checkbox's square is at the widget's left end.
+    ASSERT_TRUE(lesson.xdotool("mousemove " + std::to_string(box.x + box.h / 2) + " " + std::to_string(box.y + box.h / 2) +
+                               " click 1 mousemove 900 700"));  // then away: no tooltip
+    ASSERT_TRUE(lesson.waitFor("--show-shadowmap on")) << lesson.log();
+    ASSERT_TRUE(lesson.waitFrames(3));
+    ASSERT_TRUE(lesson.xdotool("key F12"));
+    ASSERT_TRUE(lesson.waitFor("wrote ")) << lesson.log();
+    ogl::Image window = load(lastWrote(lesson.log()));
+
+    // The map in the bottom-left corner (side 2/5 of 768): as headless draws it, below the
+    // overlay (which grows by a row when the debug pass appears in its table).
+    LessonRun shown = renderLesson("tutorial16_shadowmaps", "egl", "--size 1024x768 --show-shadowmap " + pose);
+    LessonRun plain = renderLesson("tutorial16_shadowmaps", "egl", "--size 1024x768 " + pose);
+    ASSERT_EQ(shown.exitCode, 0) << shown.output;
+    auto corner = [](const ogl::Image& im) {
+        ogl::Image c;
+        c.width = 307;
+        c.height = 260;
+        for (int y = 768 - 260; y < 768; ++y)
+            for (int x = 0; x < 307; ++x) c.rgb.insert(c.rgb.end(), im.at(x, y), im.at(x, y) + 3);
+        return c;
+    };
+    EXPECT_TRUE(sameWithinGoldenTolerance(corner(window), corner(shown.image)));
+    EXPECT_FALSE(sameWithinGoldenTolerance(corner(window), corner(plain.image))) << "the click changed nothing";
+
+    // F1: the overlay goes, and with it the ui pass.
+    ASSERT_TRUE(lesson.xdotool("key F1"));
+    ASSERT_TRUE(lesson.waitFrames(8));
+    std::string log = lesson.log();
+    std::string last = log.substr(log.rfind("stats: frame "));
+    last = last.substr(0, last.find('\n'));
+    EXPECT_NE(log.find(", ui "), std::string::npos) << "shown, it had a pass";
+    EXPECT_EQ(last.find(" ui "), std::string::npos) << last;
+    ASSERT_TRUE(lesson.xdotool("key Escape"));
+    EXPECT_EQ(lesson.waitExit(), 0) << lesson.log();
+    EXPECT_EQ(lesson.log().find("GL error"), std::string::npos) << lesson.log();
+}
+
+TEST(WindowOverlay, OnlyARightDragBegunOutsideTheOverlayTurnsTheCamera) {
+    Session s;
+    ASSERT_TRUE(s.x.ok());
+    WindowLesson lesson(s.x, lessonPath("tutorial06_keyboard_and_mouse"),
+                        std::string("--size 1024x768 --msaa 0 --stats --verbose --dt ") + kDt, s.dir);
+    ASSERT_TRUE(lesson.waitFor("ui: window at")) << lesson.log();
+    Box overlay;
+    ASSERT_TRUE(overlayBox(lesson.log(), "window", overlay));
+    const int right = overlay.x + overlay.w + 4;
+    ogl::Image start = headless("tutorial06_keyboard_and_mouse", "--size 1024x768");
+
+    // A right-button drag that starts on the overlay, and the plain motion of a free cursor: no turn.
+    ASSERT_TRUE(lesson.xdotool("mousemove " + std::to_string(overlay.x + 60) + " " + std::to_string(overlay.y + 80) +
+                               " mousedown 3"));
+    ASSERT_TRUE(lesson.waitFrames(5));
+    ASSERT_TRUE(lesson.xdotool("mousemove_relative -- 100 40"));
+    ASSERT_TRUE(lesson.waitFrames(3));
+    ASSERT_TRUE(lesson.xdotool("mouseup 3 mousemove 700 500"));
+    ASSERT_TRUE(lesson.waitFrames(5));
+    ASSERT_TRUE(lesson.xdotool("key F12"));
+    ASSERT_TRUE(lesson.waitFor("wrote ")) << lesson.log();
+    EXPECT_TRUE(sameRightOf(right, load(lastWrote(lesson.log())), start)) << "the camera turned";
+
+    // The same drag begun beside the overlay turns it by exactly mouseSpeed per pixel.
+    ASSERT_TRUE(lesson.xdotool("mousedown 3"));
+    ASSERT_TRUE(lesson.waitFrames(5));  // the capture's settling frames
+    ASSERT_TRUE(lesson.xdotool("mousemove_relative -- 100 40"));
+    ASSERT_TRUE(lesson.waitFrames(3));
+    ASSERT_TRUE(lesson.xdotool("mouseup 3"));
+    ASSERT_TRUE(lesson.waitFrames(3));
+    ASSERT_TRUE(lesson.xdotool("key F12"));
+    ASSERT_TRUE(lesson.waitFor("wrote ", 2)) << lesson.log();
+    const float mouseSpeed = ogl::Controls().mouseSpeed;
+    float yaw = float(M_PI) + mouseSpeed * -100.0f, pitch = mouseSpeed * -40.0f;
+    ogl::Image turned = headless("tutorial06_keyboard_and_mouse",
+                                 "--size 1024x768 --camera 0,0,5," + degrees(yaw) + "," + degrees(pitch));
+    EXPECT_TRUE(sameRightOf(right, load(lastWrote(lesson.log())), turned));
+    ASSERT_TRUE(lesson.xdotool("key Escape"));
+    EXPECT_EQ(lesson.waitExit(), 0) << lesson.log();
 }
