@@ -419,8 +419,10 @@ void App::endFrame() {
         passes_.enable(uiShown_ || options_.stats || options_.benchmark);
     }
     context_->present();
+    // The frame's time includes the GPU's work: measured (--benchmark) or plotted (the overlay).
+    // Without it a deferred renderer (llvmpipe) shows the CPU's few milliseconds of queuing.
+    if (options_.benchmark || uiShown_) glFinish();
     if (options_.benchmark) {
-        glFinish();  // the frame's time includes the GPU's work
         double now = clockSeconds();
         frameMs_.push_back((now - frameStart_) * 1000.0);
         frameStart_ = now;
