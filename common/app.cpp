@@ -156,15 +156,19 @@ void App::printBenchmark() const {
     json += ",\"passes\":{";
     bool first = true;
     for (const PassTimer::PassStats& p : passes_.passes()) {
-        std::vector<double> cpu, gpu;
+        std::vector<double> cpu, gpu, fragments;
         for (const PassTimer::Sample& s : p.samples)
             if (s.frame >= warmup) {
                 cpu.push_back(s.cpuMs);
                 if (s.gpuMs >= 0) gpu.push_back(s.gpuMs);
+                if (s.fragments >= 0) fragments.push_back(s.fragments);
             }
         if (cpu.empty()) continue;
         json += std::string(first ? "" : ",") + jsonString(p.name) + ":{\"cpu_ms\":" + jsonNumber(percentile(cpu, 0.5)) +
-                ",\"gpu_ms\":" + (gpu.empty() ? std::string("null") : jsonNumber(percentile(gpu, 0.5))) + ",\"frames\":" + std::to_string(cpu.size()) + "}";
+                ",\"gpu_ms\":" + (gpu.empty() ? std::string("null") : jsonNumber(percentile(gpu, 0.5))) +
+                ",\"frames\":" + std::to_string(cpu.size());
+        if (!fragments.empty()) json += ",\"fragments\":" + std::to_string(int64_t(percentile(fragments, 0.5)));
+        json += "}";
         first = false;
     }
     json += "},\"settings\":{\"msaa\":" + std::to_string(context_ ? context_->samples() : 0);

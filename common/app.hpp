@@ -64,6 +64,8 @@ public:
     // Opens a named pass for its scope: `auto pass = app.pass("scene");` (timed with
     // --stats/--benchmark, free otherwise). Open only the passes the scene needs.
     Pass pass(const char* name) { return Pass(&passes_, name); }
+    // The same, also counting the fragments (samples) its draws make, for the benchmark's JSON.
+    Pass fragmentCountingPass(const char* name) { return Pass(&passes_, name, true); }
 
     // A lesson knob by name, as it is this frame: its text, as a number, or whether a Flag is on.
     const std::string& knob(const std::string& name) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <sstream>
 
 namespace ogl {
 
@@ -48,6 +49,57 @@ bool parseParticleSort(const std::string& name, ParticleSort& out) {
     else if (name == "fast") out = ParticleSort::Fast;
     else if (name == "none") out = ParticleSort::None;
     else return false;
+    return true;
+}
+
+static double cross(glm::vec2 a, glm::vec2 b, glm::vec2 p) { return double(b.x - a.x) * (p.y - a.y) - double(b.y - a.y) * (p.x - a.x); }
+
+bool parseParticleMesh(const std::string& text, const std::string& name, ParticleMesh& mesh, std::string& error) {
+    mesh.corners.clear();
+    std::istringstream lines(text);
+    int lineNo = 0;
+    for (std::string line; std::getline(lines, line);) {
+        ++lineNo;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream words(line);
+        double u = 0, v = 0;
+        std::string rest;
+        if (!(words >> u >> v) || (words >> rest) || !std::isfinite(u) || !std::isfinite(v) || u < 0 || u > 1 ||
+            v < 0 || v > 1)
+            return error = name + ":" + std::to_string(lineNo) + ": expected \"u v\" with each in [0,1]", false;
+        mesh.corners.emplace_back(float(u), float(v));
+    }
+    const size_t n = mesh.corners.size();
+    if (n < 3 || n > 8) return error = name + ": " + std::to_string(n) + " corners, expected 3 to 8", false;
+    for (size_t i = 0; i < n; ++i)
+        if (cross(mesh.corners[i], mesh.corners[(i + 1) % n], mesh.corners[(i + 2) % n]) <= 0)
+            return error = name + ": not convex and counter-clockwise at corner " + std::to_string(i + 2), false;
+    return true;
+}
+
+bool meshCoversTexels(const ParticleMesh& mesh, const std::vector<uint8_t>& rgba, int width, int height,
+                      std::string& error) {
+    const size_t n = mesh.corners.size();
+    auto inside = [&](glm::vec2 p) {
+        for (size_t i = 0; i < n; ++i)
+            if (cross(mesh.corners[i], mesh.corners[(i + 1) % n], p) < -1e-9) return false;
+        return true;
+    };
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            if (rgba[(size_t(y) * size_t(width) + size_t(x)) * 4 + 3] == 0) continue;
+            // The texel's square grown by half a texel: where bilinear filtering still reads it.
+            float u0 = (float(x) - 0.5f) / float(width), u1 = (float(x) + 1.5f) / float(width);
+            float v0 = (float(y) - 0.5f) / float(height), v1 = (float(y) + 1.5f) / float(height);
+            u0 = std::max(u0, 0.0f), v0 = std::max(v0, 0.0f), u1 = std::min(u1, 1.0f), v1 = std::min(v1, 1.0f);
+            for (glm::vec2 c : {glm::vec2(u0, v0), glm::vec2(u1, v0), glm::vec2(u1, v1), glm::vec2(u0, v1)})
+                if (!inside(c)) {
+                    error = "texel " + std::to_string(x) + "," + std::to_string(y) + " (alpha " +
+                            std::to_string(rgba[(size_t(y) * size_t(width) + size_t(x)) * 4 + 3]) +
+                            ") lies outside the mesh";
+                    return false;
+                }
+        }
     return true;
 }
 

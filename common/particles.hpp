@@ -73,6 +73,20 @@ enum class ParticleSort {
 // "std" / "fast" / "none"; false for anything else.
 bool parseParticleSort(const std::string& name, ParticleSort& out);
 
+// A tighter particle than the quad (lesson 18's going further: fill rate is the particles' cost):
+// a convex polygon in the texture's UV square (v up), counter-clockwise, drawn as a triangle fan.
+// tools/assetgen writes particle.mesh for the generated particle.DDS: one "u v" line a corner.
+struct ParticleMesh {
+    std::vector<glm::vec2> corners;
+};
+// Reads particle.mesh text: 3 to 8 corners, each in [0,1]², convex and counter-clockwise.
+// False with "name:line: reason" in `error`.
+bool parseParticleMesh(const std::string& text, const std::string& name, ParticleMesh& mesh, std::string& error);
+// Whether every texel of an RGBA8 picture (rows bottom first, as GL reads them) with alpha > 0 lies
+// inside the polygon, grown by half a texel for bilinear filtering; if not, `error` names one.
+bool meshCoversTexels(const ParticleMesh& mesh, const std::vector<uint8_t>& rgba, int width, int height,
+                      std::string& error);
+
 // Counters for tests and benchmarks; totals since construction.
 struct ParticleStats {
     uint64_t spawned = 0;         // particles created

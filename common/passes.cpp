@@ -23,31 +23,39 @@ void PassTimer::beginFrame(int frame) {
     if (enabled_) collect(false);
 }
 
-void PassTimer::begin(const char* name) {
+unsigned int PassTimer::takeQuery(std::vector<unsigned int>& pool) {
+    GLuint query;
+    if (pool.empty()) {
+        glGenQueries(1, &query);
+    } else {
+        query = pool.back();
+        pool.pop_back();
+    }
+    return query;
+}
+
+void PassTimer::begin(const char* name, bool countFragments) {
     if (open_ >= 0) end();  // passes do not nest: GL_TIME_ELAPSED queries cannot
     size_t index = 0;
     while (index < passes_.size() && passes_[index].name != name) ++index;
     if (index == passes_.size()) passes_.push_back({name, {}});
     open_ = int(index);
+    openCounts_ = countFragments;
     Sample s;
     s.frame = frame_;
     s.startMs = nowMs();
     passes_[index].samples.push_back(s);
-    GLuint query;
-    if (freeQueries_.empty()) {
-        glGenQueries(1, &query);
-    } else {
-        query = freeQueries_.back();
-        freeQueries_.pop_back();
-    }
-    pending_.push_back({query, index, passes_[index].samples.size() - 1});
+    GLuint query = takeQuery(freeQueries_), samples = countFragments ? takeQuery(freeSampleQueries_) : 0;
+    pending_.push_back({query, index, passes_[index].samples.size() - 1, samples});
     glBeginQuery(GL_TIME_ELAPSED, query);
+    if (samples) glBeginQuery(GL_SAMPLES_PASSED, samples);
     openStart_ = nowMs();
 }
 
 void PassTimer::end() {
     if (open_ < 0) return;
     glEndQuery(GL_TIME_ELAPSED);
+    if (openCounts_) glEndQuery(GL_SAMPLES_PASSED);
     passes_[size_t(open_)].samples.back().cpuMs = nowMs() - openStart_;
     open_ = -1;
 }
@@ -67,14 +75,22 @@ void PassTimer::collect(bool wait) {
             if (ms <= nowMs() - s.startMs + 1.0) s.gpuMs = ms;
             else ++rejected_;
             freeQueries_.push_back(p.query);
+            if (p.samplesQuery) {  // ready with the time query: both ended at the same point
+                GLuint64 passed = 0;
+                glGetQueryObjectui64v(p.samplesQuery, GL_QUERY_RESULT, &passed);
+                s.fragments = double(passed);
+                freeSampleQueries_.push_back(p.samplesQuery);
+            }
         } else {
             pending_[kept++] = p;
         }
     }
     pending_.resize(kept);
-    if (wait && !freeQueries_.empty()) {
-        glDeleteQueries(GLsizei(freeQueries_.size()), freeQueries_.data());
-        freeQueries_.clear();
+    if (wait) {
+        for (std::vector<unsigned int>* pool : {&freeQueries_, &freeSampleQueries_}) {
+            if (!pool->empty()) glDeleteQueries(GLsizei(pool->size()), pool->data());
+            pool->clear();
+        }
     }
 }
 

@@ -16,6 +16,7 @@ public:
         double cpuMs = 0;
         double gpuMs = -1;  // -1 until the query's result is in, or when the driver's was impossible
         double startMs = 0;  // steady clock at begin
+        double fragments = -1;  // samples that passed (GL_SAMPLES_PASSED), when the pass counts them
     };
     struct PassStats {
         std::string name;
@@ -27,7 +28,8 @@ public:
     bool enabled() const { return enabled_; }
 
     void beginFrame(int frame);
-    void begin(const char* name);
+    // countFragments: also count the samples the pass's draws produce (GL_SAMPLES_PASSED).
+    void begin(const char* name, bool countFragments = false);
     void end();
     // Collects the GPU results that are ready; with wait, all of them (at the end of a run).
     void collect(bool wait);
@@ -45,22 +47,27 @@ private:
     struct Pending {
         unsigned int query;
         size_t pass, sample;
+        unsigned int samplesQuery;  // 0 when the pass does not count fragments
     };
+    // A query object keeps the target it was first used with: one pool for each.
+    unsigned int takeQuery(std::vector<unsigned int>& pool);
     bool enabled_ = false;
     int rejected_ = 0;
     int frame_ = 0;
     int open_ = -1;  // index into passes_ of the pass now open, -1 if none
+    bool openCounts_ = false;
     double openStart_ = 0;
     std::vector<PassStats> passes_;
     std::vector<Pending> pending_;
-    std::vector<unsigned int> freeQueries_;
+    std::vector<unsigned int> freeQueries_, freeSampleQueries_;
 };
 
 // Opens a pass for its scope: `auto pass = app.pass("scene");`.
 class Pass {
 public:
-    Pass(PassTimer* timer, const char* name) : timer_(timer && timer->enabled() ? timer : nullptr) {
-        if (timer_) timer_->begin(name);
+    Pass(PassTimer* timer, const char* name, bool countFragments = false)
+        : timer_(timer && timer->enabled() ? timer : nullptr) {
+        if (timer_) timer_->begin(name, countFragments);
     }
     ~Pass() {
         if (timer_) timer_->end();

@@ -104,6 +104,16 @@ GLuint uploadPixels(const std::string& path, const ogl::Pixels& pixels) {
     return finish(textureID, path);
 }
 
+ogl::DdsStorage g_ddsStorage = ogl::DdsStorage::Auto;
+
+bool keepsDxtBlocks() {
+    if (g_ddsStorage != ogl::DdsStorage::Auto) return g_ddsStorage == ogl::DdsStorage::Compressed;
+    const GLubyte* r = glGetString(GL_RENDERER);
+    std::string renderer = r ? reinterpret_cast<const char*>(r) : "";
+    bool software = renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+    return !software;
+}
+
 GLenum s3tcFormat(ogl::DdsImage::Format f) {
     switch (f) {
     case ogl::DdsImage::Format::DXT1: return GL_COMPRESSED_RGBA_S3TC_DXT1_EXT;
@@ -116,8 +126,9 @@ GLuint uploadDds(const std::string& path, const ogl::DdsImage& image) {
     if (!fitsGL(path, image.width, image.height)) return 0;
     using Format = ogl::DdsImage::Format;
     const bool dxt = image.format == Format::DXT1 || image.format == Format::DXT3 || image.format == Format::DXT5;
-    // S3TC is an extension, not core GL 3.3: without it the blocks are decoded here.
-    const bool s3tc = GLEW_EXT_texture_compression_s3tc;
+    // S3TC is an extension, not core GL 3.3: without it the blocks are decoded here, and on a
+    // software rasteriser too (setDdsStorage).
+    const bool s3tc = GLEW_EXT_texture_compression_s3tc && keepsDxtBlocks();
     UploadState state;
     GLuint textureID = 0;
     glGenTextures(1, &textureID);
@@ -194,6 +205,8 @@ Knob textureFilterKnob() {
                         "on its DDS textures)",
                         kTextureFilters);
 }
+
+void setDdsStorage(DdsStorage storage) { g_ddsStorage = storage; }
 
 bool anisotropicFilteringSupported() {
     return GLEW_EXT_texture_filter_anisotropic || GLEW_ARB_texture_filter_anisotropic;

@@ -77,6 +77,13 @@ class App;
 // when the knob changed: `if (app.changed("texture-filter") && !ogl::setTextureFilter(app, T)) break;`
 bool setTextureFilter(App& app, GLuint texture);
 bool anisotropicFilteringSupported();
+
+// How loadDDS stores DXT levels: as compressed blocks, or decoded once at load into RGBA8. Auto
+// (the default) decodes on software rasterisers, which decode S3TC blocks again on every texel
+// they fetch (llvmpipe: lesson 18's fountain 21 % faster decoded), and keeps the blocks for a GPU,
+// which reads them faster than RGBA8. The texels are the same (to rounding, 1/255).
+enum class DdsStorage { Auto, Compressed, Decoded };
+void setDdsStorage(DdsStorage storage);
 }  // namespace ogl
 
 // The text's loaders. Files are found with ogl::findResource (next to the executable, --assets, ...).

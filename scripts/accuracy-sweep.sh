@@ -4,7 +4,7 @@
 # out/accuracy/sweep.csv, sweep.md and sweep.png (README "What accuracy costs"). The knobs:
 #   shadow     lesson 16 shadow-map size 256..4096 x filter        (ref: 4096 poisson16)
 #   msaa       lessons 4 and 16, --msaa 0/2/4                      (ref: 4x SSAA of msaa 4)
-#   texfilter  lesson 5 --texture-filter nearest..anisotropic              (ref: 4x SSAA anisotropic)
+#   texfilter  lessons 5, 6, 13, 18 --texture-filter nearest..anisotropic (ref: 4x SSAA anisotropic)
 #   particles  lesson 18 --sort std/fast/none at 1k/10k/100k live  (ref: std, same count)
 #   lightmap   lightmapbaker --samples 4..256, seen by lesson 15   (ref: 256 samples)
 # usage: scripts/accuracy-sweep.sh [--only shadow,msaa,...] [--size WxH] [...]  (--help: all options)

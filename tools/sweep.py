@@ -233,14 +233,22 @@ class Sweep:
                             progress=f"{short} msaa {m}")
 
     def texfilter(self):
-        L, f, w = "tutorial05_textured_cube", self.a.cheap_frames, self.a.cheap_warmup
-        ref_png = os.path.join(self.img, "l05-filter-ref-ssaa4.png")
-        self.supersampled(L, ["--texture-filter", "anisotropic"], ref_png, f)
-        for fl in ("nearest", "linear", "trilinear", "anisotropic"):
-            png = os.path.join(self.img, f"l05-filter-{fl}.png")
-            b = self.render(L, ["--texture-filter", fl], png, f, w)
-            self.record("texture filter", L, fl, "anisotropic, 2x size, 2x2 down", png, ref_png, b,
-                        progress=f"lesson05 filter {fl}")
+        # Each filter against a 4x supersampled frame (anisotropic at twice the size, 2x2 down);
+        # nearest-mipmap-linear is GL's default, which the original leaves on its DDS textures.
+        cases = [("tutorial05_textured_cube", "lesson05", [], self.a.cheap_frames, self.a.cheap_warmup),
+                 ("tutorial06_keyboard_and_mouse", "lesson06", ["--camera", "3,2,4,-143.13,-21.8"],
+                  self.a.cheap_frames, self.a.cheap_warmup),
+                 ("tutorial13_normal_mapping", "lesson13", ["--camera", "4,1,3,-126.87,-11.3"],
+                  self.a.cheap_frames, self.a.cheap_warmup),
+                 ("tutorial18_particles", "lesson18", [], 120, 100)]
+        for L, short, flags, f, w in cases:
+            ref_png = os.path.join(self.img, f"{short}-filter-ref-ssaa4.png")
+            self.supersampled(L, flags + ["--texture-filter", "anisotropic"], ref_png, f)
+            for fl in ("nearest", "linear", "nearest-mipmap-linear", "trilinear", "anisotropic"):
+                png = os.path.join(self.img, f"{short}-filter-{fl}.png")
+                b = self.render(L, flags + ["--texture-filter", fl], png, f, w)
+                self.record(f"texture filter ({short})", L, fl, "anisotropic, 2x size, 2x2 down", png, ref_png, b,
+                            progress=f"{short} texture filter {fl}")
 
     def particles(self):
         # --dt 0.1 (the longest step the simulation takes) fills the fountain 6x faster than 1/60:
@@ -378,8 +386,9 @@ def plot(rows, path, meta):
                     lambda r: r["setting"].split()[0])) for fl in filters])
     panel(axes[0][2], "MSAA samples (ref: 4x SSAA of msaa 4)",
           [(k, pts(lambda r, k=k: r["knob"] == k)) for k in knobs if k.startswith("msaa")])
-    panel(axes[1][0], "lesson 5 texture filter (ref: 4x SSAA anisotropic)",
-          [("filter", pts(lambda r: r["knob"] == "texture filter"))])
+    panel(axes[1][0], "texture filter, lessons 5, 6, 13, 18 (ref: 4x SSAA anisotropic)",
+          [(k.split("(")[1].rstrip(")"), pts(lambda r, k=k: r["knob"] == k)) for k in knobs
+           if k.startswith("texture filter")])
     panel(axes[1][1], "lesson 18 particle sort (ref: std at the same live count)",
           [(k, pts(lambda r, k=k: r["knob"] == k,
                    lambda r: r["setting"].split()[1] + " " + r["notes"].replace(" cpu", "")

@@ -3,7 +3,9 @@
 // of instanced, sorted, blended particles; the container is in common/particles.
 #include <GL/glew.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 
@@ -15,6 +17,7 @@
 #include "common/controls.hpp"
 #include "common/cube.hpp"
 #include "common/particles.hpp"
+#include "common/resources.hpp"
 #include "common/shader.hpp"
 #include "common/texture.hpp"
 
@@ -144,12 +147,62 @@ struct Billboards {
     }
 };
 
+// The tight particle (--particle-mesh tight): particle.mesh's polygon, if it holds every texel of
+// the texture that has any alpha (read back from level 0), as a fan about the quad's centre; else
+// the quad, and why. What it leaves out was transparent: the picture is the quad's.
+static GLsizei tightMesh(GLuint Texture, GLuint& buffer) {
+    std::string path = ogl::findResourceOrComplain("particle.mesh"), text, error;
+    ogl::ParticleMesh mesh;
+    if (path.empty() || !ogl::readFile(path, text, error) || !ogl::parseParticleMesh(text, path, mesh, error)) {
+        if (!error.empty()) std::fprintf(stderr, "%s\n", error.c_str());
+        std::fprintf(stderr, "--particle-mesh tight: no mesh, drawing quads\n");
+        return 0;
+    }
+    GLint width = 0, height = 0;
+    glBindTexture(GL_TEXTURE_2D, Texture);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &height);
+    std::vector<uint8_t> rgba(size_t(width) * size_t(height) * 4);
+    GLint pack = 0;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glPixelStorei(GL_PACK_ALIGNMENT, pack);
+    if (!ogl::meshCoversTexels(mesh, rgba, width, height, error)) {
+        std::fprintf(stderr, "%s: does not cover particle.DDS: %s; drawing quads\n", path.c_str(), error.c_str());
+        return 0;
+    }
+    // Each corner with the quad's corner in its quadrant: where the shader needs the quad, the fan
+    // of those is the quad (and zero-area triangles). So a corner in every quadrant, none on an axis.
+    std::vector<GLfloat> corners;
+    int quadrants[4] = {0, 0, 0, 0};
+    for (glm::vec2 c : mesh.corners) {
+        glm::vec2 p = c - glm::vec2(0.5f);
+        if (p.x == 0 || p.y == 0) quadrants[0] = -100;
+        else quadrants[(p.x > 0 ? 1 : 0) + (p.y > 0 ? 2 : 0)]++;
+        corners.insert(corners.end(), {p.x, p.y, p.x > 0 ? 0.5f : -0.5f, p.y > 0 ? 0.5f : -0.5f});
+    }
+    if (*std::min_element(quadrants, quadrants + 4) < 1) {
+        std::fprintf(stderr, "%s: needs a corner in each quadrant of the quad; drawing quads\n", path.c_str());
+        return 0;
+    }
+    buffer = makeBuffer(GLsizeiptr(corners.size() * sizeof(GLfloat)), corners.data(), GL_STATIC_DRAW);
+    return GLsizei(mesh.corners.size());
+}
+
+// The quad's 4 corners for the particle shader: xy the corner drawn, zw the quad's (the same).
+static const GLfloat g_particle_quad_data[] = {
+    -0.5f, -0.5f, -0.5f, -0.5f,  0.5f, -0.5f, 0.5f, -0.5f,  -0.5f, 0.5f, -0.5f, 0.5f,  0.5f, 0.5f, 0.5f, 0.5f,
+};
+
 // The second half: the fountain.
 struct Particles {
     std::unique_ptr<ogl::ParticleSystem> ParticlesContainer;
     GLuint programID = 0, Texture = 0;
     GLuint billboard_vertex_buffer = 0, particles_position_buffer = 0, particles_color_buffer = 0;
-    GLuint CameraRight_worldspace_ID, CameraUp_worldspace_ID, ViewProjMatrixID, TextureID;
+    GLuint tight_vertex_buffer = 0;
+    GLsizei tightCorners = 0;  // 0: no tight mesh, the quad is drawn
+    GLuint CameraRight_worldspace_ID, CameraUp_worldspace_ID, ViewProjMatrixID, TextureID, ViewportHeightID;
 
     bool make(ogl::App& app) {
         ogl::ParticleSettings settings;
@@ -166,17 +219,19 @@ struct Particles {
         CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
         ViewProjMatrixID = glGetUniformLocation(programID, "VP");
         TextureID = glGetUniformLocation(programID, "myTextureSampler");
+        ViewportHeightID = glGetUniformLocation(programID, "ViewportHeight");
 
         // The quad, shared by every instance; then one x,y,z,size and one r,g,b,a per particle,
         // streamed every frame (sized there: --max-particles may change).
-        billboard_vertex_buffer = makeBuffer(sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
+        billboard_vertex_buffer = makeBuffer(sizeof(g_particle_quad_data), g_particle_quad_data, GL_STATIC_DRAW);
         particles_position_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
         particles_color_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
 
-        // The attributes, once: the VAO keeps them, and orphaning keeps the buffers' names.
+        tightCorners = tightMesh(Texture, tight_vertex_buffer);
+
+        // The attributes, once: the VAO keeps them, and orphaning keeps the buffers' names
+        // (attribute 0, the corners, is set where --particle-mesh picks them).
         glEnableVertexAttribArray(0);
-        glBindBuffer(GL_ARRAY_BUFFER, billboard_vertex_buffer);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
         glEnableVertexAttribArray(1);
         glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
         glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);  // x + y + z + size => 4
@@ -232,11 +287,18 @@ struct Particles {
             glBufferData(GL_ARRAY_BUFFER, MaxParticles * 4 * sizeof(GLubyte), NULL, GL_STREAM_DRAW);
             glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLubyte) * 4, container.g_particule_color_data());
         }
-        auto pass = app.pass("particles.draw");
+        auto pass = app.fragmentCountingPass("particles.draw");  // its fragments are its cost
         glEnable(GL_BLEND);
-        // Depth test on, so scene geometry would hide particles behind it; depth writes off, so a
-        // particle's transparent corners never hide the ones drawn after it (with --sort none too).
+        // The text's fountain has nothing opaque in front of it, so every depth test would pass:
+        // none is made (llvmpipe pays for it on every fragment: 6 % of this frame). With depth
+        // writes off too, a particle never hides the ones drawn after it (with --sort none too).
+        glDisable(GL_DEPTH_TEST);
         glDepthMask(GL_FALSE);
+        // The corners: the quad (GL_TRIANGLE_STRIP of 4), or the tight polygon (a fan): fewer
+        // fragments for the same picture, the fountain's cost being its fragments.
+        const bool tight = app.knob("particle-mesh") == "tight" && tightCorners > 0;
+        glBindBuffer(GL_ARRAY_BUFFER, tight ? tight_vertex_buffer : billboard_vertex_buffer);
+        glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);
         glUseProgram(programID);
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, Texture);
@@ -244,9 +306,12 @@ struct Particles {
         glUniform3f(CameraRight_worldspace_ID, ViewMatrix[0][0], ViewMatrix[1][0], ViewMatrix[2][0]);
         glUniform3f(CameraUp_worldspace_ID, ViewMatrix[0][1], ViewMatrix[1][1], ViewMatrix[2][1]);
         glUniformMatrix4fv(ViewProjMatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
+        glUniform1f(ViewportHeightID, float(app.height()));
         // ParticlesCount instances of the 4-vertex strip: like that many glDrawArrays, but faster.
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, ParticlesCount);
+        if (tight) glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, tightCorners, ParticlesCount);
+        else glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, ParticlesCount);
         glDepthMask(GL_TRUE);  // glClear writes depth only through the mask
+        glEnable(GL_DEPTH_TEST);
         glDisable(GL_BLEND);
     }
 
@@ -255,7 +320,7 @@ struct Particles {
             glVertexAttribDivisor(GLuint(attribute), 0);
             glDisableVertexAttribArray(GLuint(attribute));
         }
-        for (GLuint buffer : {billboard_vertex_buffer, particles_position_buffer, particles_color_buffer})
+        for (GLuint buffer : {billboard_vertex_buffer, particles_position_buffer, particles_color_buffer, tight_vertex_buffer})
             glDeleteBuffers(1, &buffer);
         glDeleteProgram(programID);
         glDeleteTextures(1, &Texture);
@@ -276,6 +341,10 @@ int main(int argc, char** argv) {
                   ogl::Knob::number("gravity", -9.81, "particles: g along y (they fall with g/2)", -1e3, 1e3),
                   ogl::Knob::choice("sort", "fast", "particles: far-to-near sort: std::sort, radix sort, or none",
                                     {"std", "fast", "none"}),
+                  ogl::Knob::choice("particle-mesh", "tight",
+                                    "particles: the text's quad, or the tight polygon of particle.mesh around the "
+                                    "texture's visible texels (fewer fragments, the same picture)",
+                                    {"quad", "tight"}),
                   ogl::cameraKnob(), ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 

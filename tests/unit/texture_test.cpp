@@ -1676,8 +1676,30 @@ TEST_F(TgaLoader, MakesACompleteTrilinearTextureOfTheDecodedTexels) {
     glDeleteTextures(1, &t);
 }
 
+namespace {
+// setDdsStorage for one test, put back to Auto however it ends.
+struct DdsStorageFor {
+    explicit DdsStorageFor(ogl::DdsStorage s) { ogl::setDdsStorage(s); }
+    ~DdsStorageFor() { ogl::setDdsStorage(ogl::DdsStorage::Auto); }
+};
+}  // namespace
+
+TEST_F(DdsLoader, OnASoftwareRasteriserAutoDecodesTheBlocksOnceAtLoad) {
+    // llvmpipe (these tests' renderer) decodes S3TC on every fetch: Auto uploads RGBA8.
+    ASSERT_NE(std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))).find("llvmpipe"), std::string::npos);
+    Bytes file = writeDDS(dxtSpec(Format::DXT5, 16, 16, 2), randomDxtChain(Format::DXT5, 16, 16, 2, 406));
+    DdsImage image = decoded(file);
+    GLuint t = loadQuietly(loadDDS, "auto.DDS", file);
+    expectDdsParameters(t, image);
+    EXPECT_EQ(levelParameter(t, 0, GL_TEXTURE_COMPRESSED), GL_FALSE);
+    EXPECT_EQ(levelParameter(t, 0, GL_TEXTURE_INTERNAL_FORMAT), GL_RGBA8);
+    EXPECT_EQ(texels(t, 1, 4), decompress(Format::DXT5, image.levels[1].bytes, 8, 8));
+    glDeleteTextures(1, &t);
+}
+
 TEST_F(DdsLoader, UploadsCompressedLevelsAsTheyAreWithMaxLevelAndMipmapFilter) {
     if (!GLEW_EXT_texture_compression_s3tc) GTEST_SKIP() << "this driver has no GL_EXT_texture_compression_s3tc";
+    DdsStorageFor compressed(ogl::DdsStorage::Compressed);  // what a GPU gets
     const std::pair<Format, GLenum> formats[] = {{Format::DXT1, GL_COMPRESSED_RGBA_S3TC_DXT1_EXT},
                                                  {Format::DXT3, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT},
                                                  {Format::DXT5, GL_COMPRESSED_RGBA_S3TC_DXT5_EXT}};

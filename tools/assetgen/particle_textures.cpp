@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace assetgen {
 
@@ -16,6 +20,54 @@ Canvas makeParticle(int size) {
             c.set(x, y, Color{255, 255, 255, uint8_t(std::lround(255.0f * a))});
         }
     return c;
+}
+
+std::string makeParticleMesh(const Canvas& particle) {
+    const int w = particle.width(), h = particle.height();
+    const float cx = 0.5f * float(w), cy = 0.5f * float(h);
+    // The farthest reach, in texels, of any texel with alpha: its square grown by half a texel.
+    float reach = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (particle.get(x, y).a == 0) continue;
+            for (float dx : {float(x) - 0.5f - cx, float(x) + 1.5f - cx})
+                for (float dy : {float(y) - 0.5f - cy, float(y) + 1.5f - cy})
+                    reach = std::max(reach, std::sqrt(dx * dx + dy * dy));
+        }
+    // In UV units about (0.5, 0.5): the octagon whose sides are `reach` from the centre.
+    const float r = reach / float(std::min(w, h)) / std::cos(3.14159265f / 8.0f);
+    std::vector<std::pair<float, float>> polygon;
+    for (int k = 0; k < 8; ++k) {
+        float a = 3.14159265f / 8.0f + float(k) * 3.14159265f / 4.0f;
+        polygon.push_back({0.5f + r * std::cos(a), 0.5f + r * std::sin(a)});
+    }
+    // Clipped to the square, one side at a time (Sutherland-Hodgman): outside it UVs would wrap.
+    for (int side = 0; side < 4; ++side) {
+        auto inside = [&](std::pair<float, float> p) {
+            float c = side < 2 ? p.first : p.second;
+            return side % 2 == 0 ? c >= 0.0f : c <= 1.0f;
+        };
+        auto cut = [&](std::pair<float, float> a, std::pair<float, float> b) {
+            float edge = side % 2 == 0 ? 0.0f : 1.0f;
+            float ca = side < 2 ? a.first : a.second, cb = side < 2 ? b.first : b.second;
+            float t = (edge - ca) / (cb - ca);
+            return std::pair<float, float>{a.first + t * (b.first - a.first), a.second + t * (b.second - a.second)};
+        };
+        std::vector<std::pair<float, float>> out;
+        for (size_t i = 0; i < polygon.size(); ++i) {
+            auto a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+            if (inside(a)) out.push_back(a);
+            if (inside(a) != inside(b)) out.push_back(cut(a, b));
+        }
+        polygon = out;
+    }
+    std::string text = "# lesson 18's tight particle: u v of each corner, counter-clockwise (assetgen)\n";
+    char line[64];
+    for (auto [u, v] : polygon) {
+        std::snprintf(line, sizeof line, "%.6f %.6f\n", double(std::clamp(u, 0.0f, 1.0f)), double(std::clamp(v, 0.0f, 1.0f)));
+        text += line;
+    }
+    return text;
 }
 
 namespace {

@@ -9,6 +9,13 @@ namespace assetgen {
 // falling smoothly to 0 with zero slope at the edge circle, 0 in the corners.
 Canvas makeParticle(int size);
 
+// particle.mesh: the tight particle of lesson 18 (--particle-mesh tight), one "u v" line a corner,
+// counter-clockwise: the octagon around the smallest circle (about the centre) that holds every
+// texel of `particle` with alpha > 0, grown by half a texel for bilinear filtering, clipped to
+// the UV square. An octagon, not the texels' convex hull: round particles are the rule, 8 corners
+// stay within the 6-8 a fan can afford, and it covers any picture, round or not.
+std::string makeParticleMesh(const Canvas& particle);
+
 // ExampleBillboard.DDS: a 256x32 health-bar frame like upstream's: a dark rounded frame 5 px wide
 // around a translucent grey inside, transparent outside the rounded corners. The shader paints the
 // green bar over UV x in (0.04, LifeLevel), y in (0.3, 0.7), which lies inside the frame.

@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""Every lesson and variant with --benchmark at one size, in one go: a table of the median frame
+time and each pass's CPU/GPU time, and lesson 16's full/simple ratio. With --baseline, the same
+runs of another build (an older commit built beside this one) interleaved with ours, and the
+ratio of the two. It asserts nothing; scripts/bench-lessons.sh runs it.
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+# name, lesson, flags. Lesson 16 as the speed issue compares it with the original: the start pose
+# with the original's settings (poisson4, fixed bias, back faces culled), and simple; lesson 18's
+# fountain timed over frames 331-480, when about 48,000 particles are alive.
+CASES = [
+    ("playground", "playground", []),
+    ("01 window", "tutorial01_window", []),
+    ("02 red triangle", "tutorial02_red_triangle", []),
+    ("03 matrices", "tutorial03_matrices", []),
+    ("04 colored cube", "tutorial04_colored_cube", []),
+    ("05 textured cube (bmp)", "tutorial05_textured_cube", []),
+    ("05 textured cube (dds)", "tutorial05_textured_cube", ["--format", "dds"]),
+    ("06 keyboard and mouse", "tutorial06_keyboard_and_mouse", []),
+    ("07 model loading", "tutorial07_model_loading", []),
+    ("08 basic shading", "tutorial08_basic_shading", []),
+    ("09 vbo indexing", "tutorial09_vbo_indexing", []),
+    ("10 transparency", "tutorial10_transparency", []),
+    ("11 2d text", "tutorial11_2d_text", []),
+    ("12 extensions", "tutorial12_extensions", []),
+    ("13 normal mapping", "tutorial13_normal_mapping", []),
+    ("14 render to texture", "tutorial14_render_to_texture", []),
+    ("14 depth", "tutorial14_render_to_texture", ["--variant", "depth"]),
+    ("14 msaa", "tutorial14_render_to_texture", ["--variant", "msaa"]),
+    ("14 mrt", "tutorial14_render_to_texture", ["--variant", "mrt"]),
+    ("15 lightmaps", "tutorial15_lightmaps", []),
+    ("16 shadows (full)", "tutorial16_shadowmaps", ["--filter", "poisson4", "--bias", "fixed", "--cull", "back"]),
+    ("16 shadows (simple)", "tutorial16_shadowmaps", ["--variant", "simple"]),
+    ("17 rotations", "tutorial17_rotations", []),
+    ("18 billboards", "tutorial18_particles", ["--variant", "billboards"]),
+    ("18 particles (frames 331-480)", "tutorial18_particles", ["--frames", "480", "--warmup", "330"]),
+]
+
+
+def run(build, lesson, flags, args, ours):
+    exe = os.path.join(build, lesson, lesson)
+    cmd = [exe, "--backend", args.backend, "--benchmark", "--size", args.size] + flags
+    if not any(f == "--frames" for f in flags):
+        cmd += ["--frames", str(args.frames), "--warmup", str(args.warmup)]
+    if args.original_filter and ours:
+        cmd += ["--texture-filter", "nearest-mipmap-linear"]
+    env = dict(os.environ, LIBGL_ALWAYS_SOFTWARE="1") if args.software else dict(os.environ)
+    out = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    line = out.stdout.strip().splitlines()[-1] if out.returncode == 0 and out.stdout.strip() else ""
+    if not line.startswith("{"):
+        sys.exit(f"bench-lessons: {' '.join(cmd)} failed ({out.returncode}):\n{out.stderr[-2000:]}")
+    return json.loads(line)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--build", default="build")
+    p.add_argument("--baseline", help="another build folder to time beside ours (same flags)")
+    p.add_argument("--size", default="1024x768")
+    p.add_argument("--frames", type=int, default=330)
+    p.add_argument("--warmup", type=int, default=30)
+    p.add_argument("--runs", type=int, default=1, help="runs of each case (the median is kept)")
+    p.add_argument("--backend", default="egl")
+    p.add_argument("--software", action="store_true", help="LIBGL_ALWAYS_SOFTWARE=1 (llvmpipe)")
+    p.add_argument("--original-filter", action="store_true",
+                   help="ours with --texture-filter nearest-mipmap-linear, the original's (the baseline as built)")
+    p.add_argument("--only", help="comma-separated case names (substrings)")
+    p.add_argument("--out", default="out/bench", help="folder for lessons.md and lessons.json")
+    args = p.parse_args()
+
+    cases = [c for c in CASES if not args.only or any(o in c[0] for o in args.only.split(","))]
+    rows = []
+    started = time.time()
+    for name, lesson, flags in cases:
+        ours, base = [], []
+        for _ in range(args.runs):  # interleaved, so both see the same machine
+            ours.append(run(args.build, lesson, flags, args, True))
+            if args.baseline:
+                base.append(run(args.baseline, lesson, flags, args, False))
+        pick = lambda results: sorted(results, key=lambda d: d["frame_ms"]["median"])[len(results) // 2]
+        row = {"name": name, "ours": pick(ours), "base": pick(base) if base else None}
+        rows.append(row)
+        ratio = f", baseline {row['base']['frame_ms']['median']:.2f} ms" if base else ""
+        print(f"bench-lessons: {name}: {row['ours']['frame_ms']['median']:.2f} ms{ratio} "
+              f"({time.time() - started:.0f} s)", flush=True)
+
+    renderer = rows[0]["ours"]["renderer"] if rows else "?"
+    lines = [f"Renderer: {renderer}; {args.size}, backend {args.backend}, median frame time (glFinish each frame) "
+             f"of {args.frames - args.warmup} frames after {args.warmup} (lesson 18's fountain: frames 331-480)"
+             + (", ours with --texture-filter nearest-mipmap-linear" if args.original_filter else "") + ".", ""]
+    header = "| lesson | ms/frame |" + (" baseline ms | ours / baseline |" if args.baseline else "") + " passes (cpu/gpu ms) |"
+    lines += [header, "|" + "---|" * (header.count("|") - 1)]
+    for r in rows:
+        o = r["ours"]
+        passes = ", ".join(f"{k} {v['cpu_ms']:.2f}/{'-' if v['gpu_ms'] is None else format(v['gpu_ms'], '.2f')}"
+                           + (f" ({v['fragments']:,} fragments)" if "fragments" in v else "")
+                           for k, v in o["passes"].items())
+        cells = [r["name"], f"{o['frame_ms']['median']:.2f}"]
+        if args.baseline:
+            b = r["base"]["frame_ms"]["median"]
+            cells += [f"{b:.2f}", f"{o['frame_ms']['median'] / b:.2f}"]
+        cells.append(passes)
+        lines.append("| " + " | ".join(cells) + " |")
+    full = next((r for r in rows if r["name"] == "16 shadows (full)"), None)
+    simple = next((r for r in rows if r["name"] == "16 shadows (simple)"), None)
+    if full and simple:
+        lines += ["", f"Lesson 16 full / simple: {full['ours']['frame_ms']['median'] / simple['ours']['frame_ms']['median']:.2f}"
+                  + (f" (baseline {full['base']['frame_ms']['median'] / simple['base']['frame_ms']['median']:.2f})"
+                     if args.baseline else "")]
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, "lessons.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(args.out, "lessons.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+    print("\n".join(lines))
+    print(f"bench-lessons: wrote {args.out}/lessons.md and lessons.json ({time.time() - started:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()
