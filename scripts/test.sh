@@ -2,7 +2,8 @@
 # Second command of the README: builds and runs every test.
 #  1. the default build: unit, render (egl + osmesa goldens), first-principles, stability, window;
 #  2. the asan preset (clang, AddressSanitizer + UndefinedBehaviorSanitizer + LeakSanitizer): the
-#     same suite again, plus the libFuzzer targets for a fixed number of inputs each.
+#     same suite again but for the render cases in a window (label window-case), plus the
+#     libFuzzer targets for a fixed number of inputs each.
 # Extra arguments go to both ctest runs (e.g. -R tutorial16).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,5 +12,11 @@ for preset in default asan; do
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset" -j"$(nproc)"
   echo "test: running ctest --preset $preset"
-  ctest --preset "$preset" "$@"
+  if [ "$preset" = default ]; then
+    ctest --preset "$preset" "$@"
+  else
+    # The render cases in a window add nothing under the sanitizers that their headless runs
+    # and window_checks (which drive the window code) do not: they run in the default build only.
+    ctest --preset "$preset" --label-exclude window-case "$@"
+  fi
 done

@@ -44,12 +44,23 @@ CASES = [
 ]
 
 
+_samples_textures = {}
+
+
+def samples_textures(exe):
+    """Whether the lesson takes --texture-filter (it samples a texture)."""
+    if exe not in _samples_textures:
+        out = subprocess.run([exe, "--help"], capture_output=True, text=True)
+        _samples_textures[exe] = "--texture-filter" in out.stdout
+    return _samples_textures[exe]
+
+
 def run(build, lesson, flags, args, ours):
     exe = os.path.join(build, lesson, lesson)
     cmd = [exe, "--backend", args.backend, "--benchmark", "--size", args.size] + flags
     if not any(f == "--frames" for f in flags):
         cmd += ["--frames", str(args.frames), "--warmup", str(args.warmup)]
-    if args.original_filter and ours:
+    if args.original_filter and ours and samples_textures(exe):
         cmd += ["--texture-filter", "nearest-mipmap-linear"]
     env = dict(os.environ, LIBGL_ALWAYS_SOFTWARE="1") if args.software else dict(os.environ)
     out = subprocess.run(cmd, capture_output=True, text=True, env=env)

@@ -13,7 +13,7 @@ foreach(line ${case_lines})
   add_test(NAME window.${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_case.sh ${CMAKE_BINARY_DIR} ${golden_dir} ${out_dir}
             ${name} ${lesson} ${parts})
-  set_tests_properties(window.${name} PROPERTIES LABELS "render;window" TIMEOUT 300)
+  set_tests_properties(window.${name} PROPERTIES LABELS "render;window;window-case" TIMEOUT 300)
 endforeach()
 
 add_executable(window_checks window_test.cpp xsession.cpp ${CMAKE_SOURCE_DIR}/tests/render/lesson_runner.cpp)
