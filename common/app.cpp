@@ -9,6 +9,7 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <malloc.h>
 #include <sys/stat.h>
 
 #include "context.hpp"
@@ -29,12 +30,23 @@ static bool haveDisplay() {
     return (x && *x) || (w && *w);
 }
 
+// Found with perf on lesson 18: llvmpipe mallocs each frame's binned triangles and vertices as it
+// draws and frees them at the frame's end; glibc hands the top of the heap back to the kernel
+// once 128 KiB of it is free, so the next frame page-faults it all in again (29 % of the
+// fountain's frame). Keeping up to 512 MiB of freed heap costs nothing until a lesson frees that
+// much, and makes the fountain 1.5x faster. OGL_NO_MALLOPT=1 turns it off, to measure it.
+static void keepFreedHeap() {
+    if (const char* off = std::getenv("OGL_NO_MALLOPT"); off && *off) return;
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+}
+
 static App* g_current = nullptr;
 App* App::current() { return g_current; }
 
 App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, const char* lessonDir)
     : title_(std::move(title)), knobs_(knobs) {
     g_current = this;
+    keepFreedHeap();
     name_ = argc > 0 ? argv[0] : "lesson";
     if (size_t slash = name_.rfind('/'); slash != std::string::npos) name_ = name_.substr(slash + 1);
 
