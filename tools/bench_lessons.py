@@ -14,7 +14,9 @@ import time
 
 # name, lesson, flags. Lesson 16 as the speed issue compares it with the original: the start pose
 # with the original's settings (poisson4, fixed bias, back faces culled), and simple; lesson 18's
-# fountain timed over frames 331-480, when about 48,000 particles are alive.
+# fountain timed over frames 331-480, when about 48,000 particles are alive. Lesson 16 draws its
+# map every frame as the original does (and once, its default for the static room, in a row of its
+# own); a build without --shadow-update draws it every frame anyway (flags a lesson lacks are left out).
 CASES = [
     ("playground", "playground", []),
     ("01 window", "tutorial01_window", []),
@@ -36,28 +38,43 @@ CASES = [
     ("14 msaa", "tutorial14_render_to_texture", ["--variant", "msaa"]),
     ("14 mrt", "tutorial14_render_to_texture", ["--variant", "mrt"]),
     ("15 lightmaps", "tutorial15_lightmaps", []),
-    ("16 shadows (full)", "tutorial16_shadowmaps", ["--filter", "poisson4", "--bias", "fixed", "--cull", "back"]),
-    ("16 shadows (simple)", "tutorial16_shadowmaps", ["--variant", "simple"]),
+    ("16 shadows (full)", "tutorial16_shadowmaps",
+     ["--filter", "poisson4", "--bias", "fixed", "--cull", "back", "--shadow-update", "every-frame"]),
+    ("16 shadows (simple)", "tutorial16_shadowmaps", ["--variant", "simple", "--shadow-update", "every-frame"]),
+    ("16 shadows (full, map on change)", "tutorial16_shadowmaps", ["--filter", "poisson4", "--bias", "fixed", "--cull", "back"]),
     ("17 rotations", "tutorial17_rotations", []),
     ("18 billboards", "tutorial18_particles", ["--variant", "billboards"]),
     ("18 particles (frames 331-480)", "tutorial18_particles", ["--frames", "480", "--warmup", "330"]),
 ]
 
 
-_samples_textures = {}
+_help = {}
+
+
+def takes(exe, flag):
+    """Whether the lesson's --help lists the flag (an older build may lack it)."""
+    if exe not in _help:
+        _help[exe] = subprocess.run([exe, "--help"], capture_output=True, text=True).stdout
+    return flag + " " in _help[exe]
 
 
 def samples_textures(exe):
     """Whether the lesson takes --texture-filter (it samples a texture)."""
-    if exe not in _samples_textures:
-        out = subprocess.run([exe, "--help"], capture_output=True, text=True)
-        _samples_textures[exe] = "--texture-filter" in out.stdout
-    return _samples_textures[exe]
+    return takes(exe, "--texture-filter")
+
+
+def known_flags(exe, flags):
+    """The flags (each with its value) that the lesson takes."""
+    kept = []
+    for i in range(0, len(flags), 2):
+        if takes(exe, flags[i]):
+            kept += flags[i:i + 2]
+    return kept
 
 
 def run(build, lesson, flags, args, ours):
     exe = os.path.join(build, lesson, lesson)
-    cmd = [exe, "--backend", args.backend, "--benchmark", "--size", args.size] + flags
+    cmd = [exe, "--backend", args.backend, "--benchmark", "--size", args.size] + known_flags(exe, flags)
     if not any(f == "--frames" for f in flags):
         cmd += ["--frames", str(args.frames), "--warmup", str(args.warmup)]
     if args.original_filter and ours and samples_textures(exe):

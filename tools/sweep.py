@@ -215,7 +215,10 @@ class Sweep:
         ref_png = None
         for s, fl in grid:
             png = os.path.join(self.img, f"l16-shadow-{s}-{fl}.png")
-            b = self.render(L, ["--camera", cam, "--shadow-size", str(s), "--filter", fl], png, f, w)
+            # The map drawn every frame: its size's cost is what a scene that moves pays (the static
+            # room, with the default on-change, draws it once).
+            b = self.render(L, ["--camera", cam, "--shadow-size", str(s), "--filter", fl, "--shadow-update", "every-frame"],
+                            png, f, w)
             ref_png = ref_png or png
             self.record("shadow-size x filter", L, f"{s} {fl}", "4096 poisson16", png, ref_png, b,
                         progress=f"lesson16 shadow-size {s} filter {fl}")

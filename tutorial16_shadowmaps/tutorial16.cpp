@@ -2,6 +2,8 @@
 // texture (pass "shadow"), then from the camera (pass "scene"), where every fragment compares
 // its depth seen from the light with the depth the map holds there. --variant simple is the
 // text's first try, acne and all; --variant full has the fixes the text goes on to make.
+// Going further: the map is drawn only when what it holds changes (--shadow-update), and
+// --moving on adds a caster that moves (moving_box.cpp), so that it changes every frame.
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -19,6 +21,7 @@ using namespace glm;
 #include "common/shader.hpp"
 #include "common/texture.hpp"
 #include "common/vboindexer.hpp"
+#include "moving_box.hpp"
 
 static const std::vector<std::string> kFilters = {"hard", "pcf", "poisson4", "poisson16", "stratified"};
 
@@ -83,6 +86,13 @@ int main(int argc, char** argv) {
                   ogl::Knob::choice("shadows", "on", "off: no depth pass at all, everything lit", {"on", "off"}),
                   ogl::Knob::flag("show-shadowmap", "draw the shadow map's depths in the bottom-left corner "
                                                     "(with --shadows on)"),
+                  ogl::Knob::choice("shadow-update", "on-change",
+                                    "every-frame: the depth pass each frame, as the text; on-change: only when the "
+                                    "map would change (the light, the map, the casters): once for the static room",
+                                    {"every-frame", "on-change"}),
+                  ogl::Knob::choice("moving", "off", "on: a box flies over the room and casts a shadow (the map is "
+                                                     "then drawn every frame)",
+                                    {"off", "on"}),
                   ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
@@ -176,14 +186,18 @@ int main(int argc, char** argv) {
     glUniform1i(glGetUniformLocation(quad_programID, "depthTexture"), 1);
 
     ShadowMap shadowMap;
-    GLuint programID = 0, MatrixID = 0, ViewMatrixID = 0, ModelMatrixID = 0;
+    MovingBox box;
+    GLuint programID = 0, MatrixID = 0, ViewMatrixID = 0, ModelMatrixID = 0, DepthBiasID = 0;
     while (app.frame()) {
         const bool simple = app.knob("variant") == "simple";
         const bool shadows = app.knob("shadows") == "on";
         const bool spot = app.knob("light") == "spot";
         const std::string filter = app.knob("filter");
         const int shadowSize = int(app.knobNumber("shadow-size"));
+        const bool moving = app.knob("moving") == "on";
         if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
+        if (moving && !box.made()) box.make();
+        glm::mat4 boxModelMatrix = MovingBox::modelMatrix(app.time());
 
         // What the knobs rebuild, when they change (the first frame too).
         if (app.changed({"shadows", "shadow-size"})) {
@@ -227,8 +241,8 @@ int main(int argc, char** argv) {
             MatrixID = glGetUniformLocation(programID, "MVP");
             ViewMatrixID = glGetUniformLocation(programID, "V");
             ModelMatrixID = glGetUniformLocation(programID, "M");
+            DepthBiasID = glGetUniformLocation(programID, "DepthBiasMVP");
             glUseProgram(programID);
-            glUniformMatrix4fv(glGetUniformLocation(programID, "DepthBiasMVP"), 1, GL_FALSE, &depthBiasMVP[0][0]);
             glUniform3f(glGetUniformLocation(programID, "LightInvDirection_worldspace"), lightInvDir.x, lightInvDir.y,
                         lightInvDir.z);
             glUniform3f(glGetUniformLocation(programID, "LightPosition_worldspace"), lightPos.x, lightPos.y, lightPos.z);
@@ -238,7 +252,13 @@ int main(int argc, char** argv) {
             glUniform1i(glGetUniformLocation(programID, "shadowMap"), 1);
         }
 
-        if (shadows) {
+        // The map holds the casters as the light sees them: the text draws it every frame, but the
+        // room and the light stand still, so on-change draws it when the map is new, the light or
+        // the faces it keeps (--variant, --cull) change, or something moves; else the last frame's
+        // map is still right. (The camera does not matter to a fixed light box.)
+        const bool redrawMap = app.knob("shadow-update") == "every-frame" || moving ||
+                               app.changed({"shadows", "shadow-size", "light", "variant", "cull", "moving"});
+        if (shadows && redrawMap) {
             auto pass = app.pass("shadow");
             // Render to our framebuffer, all of the shadow map.
             glBindFramebuffer(GL_FRAMEBUFFER, shadowMap.FramebufferName);
@@ -255,6 +275,13 @@ int main(int argc, char** argv) {
             glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
             glDrawElements(GL_TRIANGLES, GLsizei(indices.size()), indexType, (void*)0);
+            if (moving) {
+                glm::mat4 boxDepthMVP = depthMVP * boxModelMatrix;
+                glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &boxDepthMVP[0][0]);
+                glBindBuffer(GL_ARRAY_BUFFER, box.vertexbuffer);
+                glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+                glDrawArrays(GL_TRIANGLES, 0, MovingBox::vertexCount);
+            }
             glDisableVertexAttribArray(0);
         }
         {
@@ -274,6 +301,7 @@ int main(int argc, char** argv) {
             glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
             glUniformMatrix4fv(ModelMatrixID, 1, GL_FALSE, &ModelMatrix[0][0]);
             glUniformMatrix4fv(ViewMatrixID, 1, GL_FALSE, &ViewMatrix[0][0]);
+            glUniformMatrix4fv(DepthBiasID, 1, GL_FALSE, &depthBiasMVP[0][0]);
 
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, Texture);
@@ -292,6 +320,19 @@ int main(int argc, char** argv) {
             glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
             glDrawElements(GL_TRIANGLES, GLsizei(indices.size()), indexType, (void*)0);
+            if (moving) {  // the same shader, with the box's model matrix in each matrix it takes
+                glm::mat4 boxMVP = ProjectionMatrix * ViewMatrix * boxModelMatrix;
+                glm::mat4 boxDepthBiasMVP = depthBiasMVP * boxModelMatrix;
+                glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &boxMVP[0][0]);
+                glUniformMatrix4fv(ModelMatrixID, 1, GL_FALSE, &boxModelMatrix[0][0]);
+                glUniformMatrix4fv(DepthBiasID, 1, GL_FALSE, &boxDepthBiasMVP[0][0]);
+                GLuint boxBuffers[3] = {box.vertexbuffer, box.uvbuffer, box.normalbuffer};
+                for (GLuint attribute = 0; attribute < 3; ++attribute) {
+                    glBindBuffer(GL_ARRAY_BUFFER, boxBuffers[attribute]);
+                    glVertexAttribPointer(attribute, attribute == 1 ? 2 : 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+                }
+                glDrawArrays(GL_TRIANGLES, 0, MovingBox::vertexCount);
+            }
             glDisableVertexAttribArray(0);
             glDisableVertexAttribArray(1);
             glDisableVertexAttribArray(2);
@@ -315,6 +356,7 @@ int main(int argc, char** argv) {
     }
 
     deleteShadowMap(shadowMap);
+    box.destroy();
     glDeleteSamplers(1, &shadowSampler);
     glDeleteSamplers(1, &plainSampler);
     glDeleteBuffers(1, &quad_vertexbuffer);

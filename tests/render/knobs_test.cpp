@@ -4,6 +4,7 @@
 // GL objects again is here, and every cheap knob of lessons 8 and 16, but where a change cannot
 // be seen on llvmpipe (--samples: it makes 2 samples into 4; lesson 16's texture filter: each
 // of the room's faces shows a small, nearly flat patch of uvmap.DDS); the last test runs those.
+// Lesson 16's --shadow-update changes no picture by design: shadow_test.cpp holds it to that.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -15,13 +16,16 @@ namespace {
 
 struct LiveCase {
     std::string name, lesson, knob, value, flags;  // flags: the same in both runs
+    bool flagKnob = true;  // value "on" of a flag knob is written bare (--early-bail), of a choice not
 };
 
 void PrintTo(const LiveCase& c, std::ostream* os) { *os << c.name; }
 
 class LiveKnob : public ::testing::TestWithParam<LiveCase> {};
 
-std::string flagFor(const LiveCase& c) { return c.value == "on" ? "--" + c.knob : "--" + c.knob + " " + c.value; }
+std::string flagFor(const LiveCase& c) {
+    return c.value == "on" && c.flagKnob ? "--" + c.knob : "--" + c.knob + " " + c.value;
+}
 
 }  // namespace
 
@@ -80,6 +84,7 @@ INSTANTIATE_TEST_SUITE_P(
         LiveCase{"l16_shadows", "tutorial16_shadowmaps", "shadows", "off", "--camera 11,7,3,-110,-32"},
         LiveCase{"l16_show_shadowmap", "tutorial16_shadowmaps", "show-shadowmap", "on", "--camera 11,7,3,-110,-32"},
         LiveCase{"l16_camera", "tutorial16_shadowmaps", "camera", "0,0,5,180,0", "--camera 11,7,3,-110,-32"},
+        LiveCase{"l16_moving", "tutorial16_shadowmaps", "moving", "on", "--camera 11,7,3,-110,-32", false},
         LiveCase{"l17_quat_euler", "tutorial17_rotations", "quat-euler", "0,90,0", "--look-at off"},
         LiveCase{"l18_variant", "tutorial18_particles", "variant", "billboards", "--camera 0.72,1.8,1.2,-149.04,-49.18"},
         LiveCase{"l18_billboard", "tutorial18_particles", "billboard", "fixed",

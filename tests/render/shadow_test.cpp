@@ -273,7 +273,8 @@ std::vector<std::vector<std::string>> passesPerFrame(const std::string& output) 
 }  // namespace
 
 TEST(Tutorial16Shadows, StatsShowTheShadowPassOnlyWhenThereAreShadows) {
-    const std::string base = lessonPath(kLesson) + " --backend egl --size 128x96 --frames 3 --stats";
+    const std::string base =
+        lessonPath(kLesson) + " --backend egl --size 128x96 --frames 3 --stats --shadow-update every-frame";
     using Names = std::vector<std::string>;
     LessonRun on = runCommand(base);
     LessonRun off = runCommand(base + " --shadows off");
@@ -301,4 +302,64 @@ TEST(Tutorial16Shadows, MalformedKnobsFailClearlyAndAMapThatIsOffIsNotShown) {
     EXPECT_NE(fraction.output.find("whole number"), std::string::npos) << fraction.output;
     LessonRun tooBig = runCommand(lessonPath(kLesson) + " --backend egl --shadow-size 8192");
     EXPECT_EQ(tooBig.exitCode, 2) << tooBig.output;
+}
+
+namespace {
+// How many measured frames ran `pass`, from the --benchmark JSON line ("passes":{"shadow":{...,
+// "frames":N}...}); 0 where the pass never ran.
+int framesOfPass(const std::string& output, const std::string& pass) {
+    size_t at = output.find("\"" + pass + "\":{");
+    if (at == std::string::npos) return 0;
+    size_t frames = output.find("\"frames\":", at);
+    size_t end = output.find('}', at);
+    if (frames == std::string::npos || frames > end) return -1;
+    return std::atoi(output.c_str() + frames + 9);
+}
+}  // namespace
+
+// --shadow-update on-change (the default) draws the map only when what it holds changes: the
+// room is static, so once; a knob that changes the map (the light, here at frame 6) once more;
+// a moving caster every frame. The pictures are every-frame's, bit for bit: the map it keeps
+// is the one every-frame would draw again.
+TEST(Tutorial16Shadows, OnChangeDrawsTheMapOnlyWhenItChangesAndGivesTheSamePicture) {
+    const std::string camera = " --camera " + kCamera + " --frames 12";
+    // Each change alone (a later one would draw the map again and hide a missed earlier one).
+    for (const char* flags : {" --set light=spot@6", " --set cull=back@4", " --set shadow-size=512@8",
+                              " --set variant=simple@5", " --set shadows=off@3 --set shadows=on@7", " --moving on"}) {
+        LessonRun every = renderLesson(kLesson, "egl", camera + flags + " --shadow-update every-frame");
+        LessonRun onChange = renderLesson(kLesson, "egl", camera + flags);
+        ASSERT_EQ(every.exitCode, 0) << every.output;
+        ASSERT_EQ(onChange.exitCode, 0) << onChange.output;
+        ogl::ImageDiff d = ogl::compareImages(every.image, onChange.image, 0);
+        EXPECT_TRUE(d.sameSize);
+        EXPECT_EQ(d.failing, 0u) << flags << ": PSNR " << d.psnr;
+    }
+    const std::string bench = lessonPath(kLesson) + " --backend egl --size 128x96 --benchmark --frames 330 --warmup 0";
+    LessonRun still = runCommand(bench);
+    LessonRun relit = runCommand(bench + " --set light=spot@100");
+    LessonRun moving = runCommand(bench + " --moving on");
+    LessonRun every = runCommand(bench + " --shadow-update every-frame");
+    for (const LessonRun* r : {&still, &relit, &moving, &every}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    EXPECT_EQ(framesOfPass(still.output, "shadow"), 1) << still.output;
+    EXPECT_EQ(framesOfPass(relit.output, "shadow"), 2) << relit.output;
+    EXPECT_EQ(framesOfPass(moving.output, "shadow"), 330) << moving.output;
+    EXPECT_EQ(framesOfPass(every.output, "shadow"), 330) << every.output;
+    EXPECT_EQ(framesOfPass(still.output, "scene"), 330) << still.output;
+}
+
+// The flying box casts: with it the floor under it (seen from above) is darker than without it,
+// somewhere, and the picture moves from frame to frame.
+TEST(Tutorial16Shadows, TheMovingBoxCastsAShadowThatMoves) {
+    LessonRun still = renderLesson(kLesson, "egl", "--camera 0,14,0.01,180,-89 --frames 20");
+    LessonRun box20 = renderLesson(kLesson, "egl", "--camera 0,14,0.01,180,-89 --frames 20 --moving on");
+    LessonRun box40 = renderLesson(kLesson, "egl", "--camera 0,14,0.01,180,-89 --frames 40 --moving on");
+    for (const LessonRun* r : {&still, &box20, &box40}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    auto darker = [&](const ogl::Image& with) {  // pixels much darker than without the box
+        int n = 0;
+        for (int y = 0; y < with.height; ++y)
+            for (int x = 0; x < with.width; ++x) n += luma(with.at(x, y)) < 0.6 * luma(still.image.at(x, y));
+        return n;
+    };
+    EXPECT_GT(darker(box20.image), 200) << "the box and its shadow darken the floor";
+    EXPECT_GT(ogl::compareImages(box20.image, box40.image, 8).failing, 200u) << "and they move";
 }
