@@ -171,6 +171,7 @@ void ParticleSystem::step(double dt, const glm::vec3& CameraPosition) {
     // The text's gravity, 0.5 included (see particles.hpp); the same expression as the baseline,
     // so both round alike.
     const glm::vec3 deltaSpeed = glm::vec3(0.0f, gravity_, 0.0f) * delta * 0.5f;
+    lastCamera_ = CameraPosition;
     Particle* container = ParticlesContainer_.data();
     int kept = 0;
     for (int i = 0; i < count_; ++i) {
@@ -193,6 +194,52 @@ void ParticleSystem::step(double dt, const glm::vec3& CameraPosition) {
     }
     count_ = kept;
     orderValid_ = false;
+}
+
+// Whether p is strictly inside the box (a point on a face is outside: where collide() puts it).
+static bool inside(const glm::vec3& p, const ParticleCollider& b) {
+    return p.x > b.min.x && p.x < b.max.x && p.y > b.min.y && p.y < b.max.y && p.z > b.min.z && p.z < b.max.z;
+}
+
+int ParticleSystem::collide(double dt, const std::vector<ParticleCollider>& colliders, float restitution) {
+    const float delta = dt > 0 ? float(std::min(dt, kParticleMaxStep)) : 0.0f;
+    if (delta == 0.0f) return 0;
+    int bounces = 0;
+    for (int i = 0; i < count_; ++i) {
+        Particle& p = ParticlesContainer_[size_t(i)];
+        for (const ParticleCollider& b : colliders) {
+            if (!inside(p.pos, b)) continue;
+            // Where the step started (step() moved it by speed × delta), and the face its path
+            // crossed last: the axis whose slab it entered latest (slab test).
+            const glm::vec3 from = p.pos - p.speed * delta;
+            int axis = -1;
+            float face = 0.0f, latest = -1.0f;
+            for (int k = 0; k < 3; ++k) {
+                const float move = p.pos[k] - from[k];
+                const bool below = from[k] <= b.min[k], above = from[k] >= b.max[k];
+                if (!(below || above) || move == 0.0f) continue;
+                const float f = below ? b.min[k] : b.max[k];
+                const float t = (f - from[k]) / move;
+                if (t > latest) latest = t, axis = k, face = f;
+            }
+            if (axis < 0) {  // it started inside (the collider moved under it): out the nearest face
+                float best = INFINITY;
+                for (int k = 0; k < 3; ++k)
+                    for (float f : {b.min[k], b.max[k]})
+                        if (std::abs(p.pos[k] - f) < best) best = std::abs(p.pos[k] - f), axis = k, face = f;
+                latest = 1.0f;
+            }
+            const float t = std::clamp(latest, 0.0f, 1.0f);
+            p.pos = from + (p.pos - from) * t;
+            p.pos[axis] = face;  // on the face exactly: not inside, whatever the rounding
+            p.speed[axis] = -restitution * p.speed[axis];
+            p.cameradistance = squaredDistance(p.pos, lastCamera_);
+            ++bounces;
+        }
+    }
+    stats_.bounces += uint64_t(bounces);
+    orderValid_ = false;
+    return bounces;
 }
 
 void ParticleSystem::sort(ParticleSort mode) {

@@ -87,6 +87,12 @@ bool parseParticleMesh(const std::string& text, const std::string& name, Particl
 bool meshCoversTexels(const ParticleMesh& mesh, const std::vector<uint8_t>& rgba, int width, int height,
                       std::string& error);
 
+// Lesson 18's going further, particle physics: a solid box the particles bounce off (the yard's
+// floor slab and boxes, each face a plane on the CPU). Bounds min < max on every axis.
+struct ParticleCollider {
+    glm::vec3 min, max;
+};
+
 // Counters for tests and benchmarks; totals since construction.
 struct ParticleStats {
     uint64_t spawned = 0;         // particles created
@@ -94,6 +100,7 @@ struct ParticleStats {
     uint64_t died = 0;
     uint64_t slotsInspected = 0;  // container slots looked at to place new particles
     uint64_t simulated = 0;       // particle steps (the simulation's cost)
+    uint64_t bounces = 0;         // collisions resolved by collide()
 };
 
 class ParticleSystem {
@@ -113,6 +120,13 @@ public:
     // Ages every live particle by the clamped dt, kills those whose life reaches <= 0, applies
     // gravity, moves the rest and stores their squared distance to the camera.
     void step(double dt, const glm::vec3& CameraPosition);
+    // After step(), with the same dt: each live particle that moved into a collider this step is
+    // put back where its path entered it, on the face it crossed, and bounces: its speed across
+    // that face is reversed and multiplied by `restitution` (its kinetic energy across the face by
+    // restitution²), its speed along the face kept (no friction). The step's rest is not moved
+    // again. Colliders are solid: a particle never ends a step inside one (nor spawns there: the
+    // emitter must be outside them). Returns the bounces.
+    int collide(double dt, const std::vector<ParticleCollider>& colliders, float restitution);
     // Orders this frame's live particles far to near (None: spawn order).
     void sort(ParticleSort mode);
     // Fills g_particule_position_size_data (x, y, z, size) and g_particule_color_data (r, g, b, a)
@@ -152,6 +166,7 @@ private:
     std::vector<unsigned char> color_;
     double rate_, carry_ = 0.0;
     float gravity_;
+    glm::vec3 lastCamera_ = glm::vec3(0.0f);  // step()'s, for the distances collide() changes
     std::mt19937 rng_;
     ParticleStats stats_;
 };

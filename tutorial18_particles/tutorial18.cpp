@@ -1,6 +1,7 @@
 // Tutorial 18: billboards and particles. `--variant billboards`: lesson 4's cube with a health bar
 // above it, in the text's four ways (--billboard). `--variant particles` (the default): a fountain
-// of instanced, sorted, blended particles; the container is in common/particles.
+// of instanced, sorted, blended particles; the container is in common/particles. Going further:
+// --scene yard stands the fountain on a floor beside two boxes, which --collide planes makes solid.
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -147,6 +149,67 @@ struct Billboards {
     }
 };
 
+// Going further (--scene yard): a floor slab and two boxes around the fountain, drawn with the
+// cube's shader, each face's colour lit once on the CPU by a fixed sun. The same boxes are what
+// the particles bounce off with --collide planes.
+static const std::vector<ogl::ParticleCollider> kYardBoxes = {
+    {{-12.0f, -3.5f, -32.0f}, {12.0f, -3.0f, -8.0f}},  // the floor, its top 3 m below the emitter
+    {{2.0f, -3.0f, -19.0f}, {4.0f, -1.0f, -17.0f}},     // a box in front of the fountain, right
+    {{-5.0f, -3.0f, -24.0f}, {-3.0f, 0.0f, -22.0f}},    // a taller one behind it, left
+};
+
+struct Yard {
+    GLuint programID = 0, vertexbuffer = 0, colorbuffer = 0, MatrixID = 0;
+    GLsizei vertexCount = 0;
+
+    bool make() {
+        programID = LoadShaders("TransformVertexShader.vertexshader", "ColorFragmentShader.fragmentshader");
+        if (!programID) return false;
+        MatrixID = glGetUniformLocation(programID, "MVP");
+        std::vector<glm::vec3> positions, colors;
+        const glm::vec3 sun = glm::normalize(glm::vec3(0.3f, 1.0f, 0.5f));
+        for (size_t b = 0; b < kYardBoxes.size(); ++b) {
+            const ogl::ParticleCollider& box = kYardBoxes[b];
+            const glm::vec3 base = b == 0 ? glm::vec3(0.35f, 0.45f, 0.3f) : glm::vec3(0.6f, 0.45f, 0.3f);
+            // The cube's 36 corners (counter-clockwise from outside) scaled onto the box.
+            for (int t = 0; t < 12; ++t) {
+                glm::vec3 tri[3];
+                for (int c = 0; c < 3; ++c) {
+                    const GLfloat* v = &ogl::cube::g_vertex_buffer_data[9 * t + 3 * c];
+                    tri[c] = box.min + (glm::vec3(v[0], v[1], v[2]) + 1.0f) * 0.5f * (box.max - box.min);
+                }
+                glm::vec3 n = glm::normalize(glm::cross(tri[1] - tri[0], tri[2] - tri[0]));
+                glm::vec3 color = base * (0.45f + 0.55f * std::max(glm::dot(n, sun), 0.0f));
+                for (const glm::vec3& v : tri) positions.push_back(v), colors.push_back(color);
+            }
+        }
+        vertexCount = GLsizei(positions.size());
+        vertexbuffer = makeBuffer(GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data(), GL_STATIC_DRAW);
+        colorbuffer = makeBuffer(GLsizeiptr(colors.size() * sizeof(glm::vec3)), colors.data(), GL_STATIC_DRAW);
+        return true;
+    }
+
+    // Opaque, before the particles: its depth hides the particles behind it.
+    void draw(const glm::mat4& ViewProjectionMatrix) {
+        glDisableVertexAttribArray(2);  // the particles' colours: not this shader's
+        glUseProgram(programID);
+        glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
+        glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glBindBuffer(GL_ARRAY_BUFFER, colorbuffer);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glVertexAttribDivisor(1, 0);  // attribute 1 is per instance for the particles
+        glDrawArrays(GL_TRIANGLES, 0, vertexCount);
+        glEnableVertexAttribArray(2);
+    }
+
+    void destroy() {
+        for (GLuint buffer : {vertexbuffer, colorbuffer}) glDeleteBuffers(1, &buffer);
+        glDeleteProgram(programID);
+        *this = Yard();
+    }
+};
+
 // The tight particle (--particle-mesh tight): particle.mesh's polygon, if it holds every texel of
 // the texture that has any alpha (read back from level 0), as a fan about the quad's centre; else
 // the quad, and why. What it leaves out was transparent: the picture is the quad's.
@@ -202,6 +265,7 @@ struct Particles {
     GLuint billboard_vertex_buffer = 0, particles_position_buffer = 0, particles_color_buffer = 0;
     GLuint tight_vertex_buffer = 0;
     GLsizei tightCorners = 0;  // 0: no tight mesh, the quad is drawn
+    Yard yard;                 // --scene yard, made when first asked for
     GLuint CameraRight_worldspace_ID, CameraUp_worldspace_ID, ViewProjMatrixID, TextureID, ViewportHeightID;
 
     bool make(ogl::App& app) {
@@ -233,16 +297,21 @@ struct Particles {
         // (attribute 0, the corners, is set where --particle-mesh picks them).
         glEnableVertexAttribArray(0);
         glEnableVertexAttribArray(1);
-        glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
-        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);  // x + y + z + size => 4
+        pointPositions();
         glEnableVertexAttribArray(2);
         glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
         // normalized: the unsigned char[4] arrives in the shader as a vec4 in 0..1
         glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)0);
         glVertexAttribDivisor(0, 0);  // particles vertices : always reuse the same 4 vertices -> 0
-        glVertexAttribDivisor(1, 1);  // positions : one per quad (its center) -> 1
         glVertexAttribDivisor(2, 1);  // color : one per quad -> 1
         return true;
+    }
+
+    // Attribute 1, the centres and sizes (the yard borrows it for its colours).
+    void pointPositions() {
+        glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
+        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);  // x + y + z + size => 4
+        glVertexAttribDivisor(1, 1);  // positions : one per quad (its center) -> 1
     }
 
     void draw(ogl::App& app) {
@@ -261,12 +330,27 @@ struct Particles {
         glm::mat4 ViewMatrix = getViewMatrix();
         glm::vec3 CameraPosition(glm::inverse(ViewMatrix)[3]);  // the text uses it without defining it
         glm::mat4 ViewProjectionMatrix = getProjectionMatrix() * ViewMatrix;
+        const bool inYard = app.knob("scene") == "yard";
+        if (inYard) {
+            if (!yard.programID && !yard.make()) {
+                app.fail("cannot build the yard's shader program");
+                return;
+            }
+            auto pass = app.pass("yard");
+            yard.draw(ViewProjectionMatrix);
+            pointPositions();
+        }
 
         // Nothing alive and nothing to spawn: no particle work at all.
         if (container.ParticlesCount() == 0 && container.rate() == 0) return;
         {
             auto pass = app.pass("particles.sim");
             container.simulate(delta, CameraPosition);
+        }
+        // Only the yard has something to hit: the fountain's scene runs no collision pass at all.
+        if (inYard && app.knob("collide") == "planes") {
+            auto pass = app.pass("particles.collide");
+            container.collide(delta, kYardBoxes, float(app.knobNumber("restitution")));
         }
         int ParticlesCount = container.ParticlesCount();
         if (ParticlesCount == 0) return;
@@ -290,9 +374,10 @@ struct Particles {
         auto pass = app.fragmentCountingPass("particles.draw");  // its fragments are its cost
         glEnable(GL_BLEND);
         // The text's fountain has nothing opaque in front of it, so every depth test would pass:
-        // none is made (llvmpipe pays for it on every fragment: 6 % of this frame). With depth
-        // writes off too, a particle never hides the ones drawn after it (with --sort none too).
-        glDisable(GL_DEPTH_TEST);
+        // none is made (llvmpipe pays for it on every fragment: 6 % of this frame); the yard's
+        // boxes hide what is behind them, so there it is. With depth writes off, a particle never
+        // hides the ones drawn after it (with --sort none too).
+        if (!inYard) glDisable(GL_DEPTH_TEST);
         glDepthMask(GL_FALSE);
         // The corners: the quad (GL_TRIANGLE_STRIP of 4), or the tight polygon (a fan): fewer
         // fragments for the same picture, the fountain's cost being its fragments.
@@ -324,6 +409,7 @@ struct Particles {
             glDeleteBuffers(1, &buffer);
         glDeleteProgram(programID);
         glDeleteTextures(1, &Texture);
+        yard.destroy();
         ParticlesContainer.reset();
     }
 };
@@ -345,6 +431,14 @@ int main(int argc, char** argv) {
                                     "particles: the text's quad, or the tight polygon of particle.mesh around the "
                                     "texture's visible texels (fewer fragments, the same picture)",
                                     {"quad", "tight"}),
+                  ogl::Knob::choice("scene", "fountain",
+                                    "particles: the text's fountain alone, or in a yard (a floor and two boxes)",
+                                    {"fountain", "yard"}),
+                  ogl::Knob::choice("collide", "none",
+                                    "particles in the yard: none, or planes (they bounce off the floor's and the "
+                                    "boxes' faces, on the CPU)",
+                                    {"none", "planes"}),
+                  ogl::Knob::number("restitution", 0.5, "particles: the speed across a face kept at a bounce", 0, 1),
                   ogl::cameraKnob(), ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 

@@ -90,7 +90,8 @@ INSTANTIATE_TEST_SUITE_P(
         LiveCase{"l18_billboard", "tutorial18_particles", "billboard", "fixed",
                  "--variant billboards --camera 0.72,1.8,1.2,-149.04,-49.18"},
         LiveCase{"l18_max_particles", "tutorial18_particles", "max-particles", "1000", "--camera 0,-2,22,180,0"},
-        LiveCase{"l18_sort", "tutorial18_particles", "sort", "none", "--max-particles 2000 --camera 0,0,5,180,0"}),
+        LiveCase{"l18_sort", "tutorial18_particles", "sort", "none", "--max-particles 2000 --camera 0,0,5,180,0"},
+        LiveCase{"l18_scene", "tutorial18_particles", "scene", "yard", ""}),
     [](const ::testing::TestParamInfo<LiveCase>& info) { return info.param.name; });
 
 TEST(LiveKnobs, ASetOfAnUnknownKnobOrABadValueIsRefusedAtTheStart) {

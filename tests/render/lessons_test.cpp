@@ -168,3 +168,29 @@ TEST(Lesson, ScreenSpaceBillboardBehindTheCameraIsNotDrawn) {
         EXPECT_EQ(other, 0u) << solution << ": pixels other than the dark blue clear colour";
     }
 }
+
+// Lesson 18's yard: without collisions the particles fall through the floor and show below its
+// slab; with --collide planes none is ever below it, so under the slab (the picture's bottom rows,
+// below the slab's front edge) there is only the clear colour. The collision pass runs only then.
+TEST(Lesson, ParticlesInTheYardStayAboveTheFloorOnlyWhenTheyCollide) {
+    const std::string yard = "--scene yard --rate 2000 --frames 330";
+    LessonRun through = renderLesson("tutorial18_particles", "egl", yard);
+    LessonRun bounced = renderLesson("tutorial18_particles", "egl", yard + " --collide planes");
+    for (const LessonRun* r : {&through, &bounced}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    auto belowTheSlab = [](const ogl::Image& image) {  // pixels other than the clear colour
+        size_t n = 0;
+        for (int y = image.height * 7 / 8; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const uint8_t* p = image.at(x, y);
+                n += p[0] != 0 || p[1] != 0 || p[2] != 102;
+            }
+        return n;
+    };
+    EXPECT_GT(belowTheSlab(through.image), 100u) << "particles fell through the floor";
+    EXPECT_EQ(belowTheSlab(bounced.image), 0u) << "none below the floor";
+    const std::string stats = lessonPath("tutorial18_particles") + " --backend egl --size 64x64 --stats --frames 3";
+    LessonRun fountain = runCommand(stats + " --collide planes");  // the fountain's scene: nothing to hit
+    LessonRun inYard = runCommand(stats + " --scene yard --collide planes");
+    EXPECT_FALSE(contains(fountain.output, "particles.collide")) << fountain.output;
+    EXPECT_TRUE(contains(inYard.output, "particles.collide")) << inYard.output;
+}

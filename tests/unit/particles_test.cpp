@@ -367,3 +367,82 @@ TEST(ParticlesBaseline, DrawsLastFramesOrder) {
     EXPECT_FALSE(std::is_sorted(drawn.begin(), drawn.end(), std::greater<float>()))
         << "the text fills the buffers before SortParticles(): the order drawn is one frame old";
 }
+
+// Collisions (lesson 18's --collide planes): the yard's floor slab and a box in the fountain's way.
+namespace {
+const std::vector<ogl::ParticleCollider> kYard = {
+    {{-12.0f, -3.5f, -32.0f}, {12.0f, -3.0f, -8.0f}},  // floor slab, top at y = -3
+    {{-1.0f, -3.0f, -22.0f}, {1.0f, 3.0f, -21.0f}},    // a wall the rising particles meet
+};
+
+bool insideAny(const glm::vec3& p) {
+    for (const ogl::ParticleCollider& b : kYard)
+        if (p.x > b.min.x && p.x < b.max.x && p.y > b.min.y && p.y < b.max.y && p.z > b.min.z && p.z < b.max.z)
+            return true;
+    return false;
+}
+}  // namespace
+
+TEST(ParticleCollisions, NoParticleEverEndsAStepInsideASolidOrBelowTheFloor) {
+    ogl::ParticleSystem system(settings(20000, 10000.0));
+    for (int frame = 0; frame < 2 * kStepsOfLife; ++frame) {
+        system.simulate(kDt, kCamera);
+        system.collide(kDt, kYard, 0.5f);
+        ASSERT_TRUE(system.consistent());
+        for (int i = 0; i < system.ParticlesCount(); ++i) {
+            const glm::vec3 p = system.container()[size_t(i)].pos;
+            ASSERT_FALSE(insideAny(p)) << "frame " << frame << " particle " << i;
+            if (std::abs(p.x) < 12.0f && p.z > -32.0f && p.z < -8.0f) {
+                ASSERT_GE(p.y, -3.0f);
+            }
+        }
+    }
+    EXPECT_GT(system.stats().bounces, 10000u) << "the floor and the wall were hit";
+}
+
+TEST(ParticleCollisions, ABounceReversesTheSpeedAcrossTheFaceTimesTheRestitutionAndKeepsTheRest) {
+    for (float e : {0.0f, 0.5f, 1.0f}) {
+        ogl::ParticleSystem system(settings(64, 0.0));
+        system.spawn(64);
+        int bounced = 0;
+        for (int frame = 0; frame < kStepsOfLife - 1; ++frame) {
+            system.step(kDt, kCamera);
+            std::vector<glm::vec3> moved;  // the speeds the step moved them with
+            for (int i = 0; i < 64; ++i) moved.push_back(system.container()[size_t(i)].speed);
+            const int n = system.collide(kDt, kYard, e);
+            int seen = 0;
+            for (int i = 0; i < 64; ++i) {
+                const ogl::Particle& p = system.container()[size_t(i)];
+                const glm::vec3 v = moved[size_t(i)];
+                if (p.speed == v) continue;  // no bounce
+                ++seen;
+                // The face's axis is the one whose speed changed: across it -e times the speed (its
+                // kinetic energy times e²), along it the speed is kept.
+                const int axis = p.speed.x != v.x ? 0 : p.speed.y != v.y ? 1 : 2;
+                EXPECT_EQ(p.speed[axis], -e * v[axis]);
+                EXPECT_NEAR(p.speed[axis] * p.speed[axis], e * e * v[axis] * v[axis], 1e-4f);
+                for (int k = 0; k < 3; ++k) {
+                    if (k != axis) {
+                        EXPECT_EQ(p.speed[k], v[k]);
+                    }
+                }
+                if (axis == 1) {
+                    EXPECT_TRUE(p.pos.y == -3.0f || p.pos.y == 3.0f) << "on the top it fell on";
+                }
+            }
+            EXPECT_EQ(seen, n) << "collide() counts what it bounced";
+            bounced += seen;
+        }
+        EXPECT_GT(bounced, 32) << "restitution " << e << ": most of the 64 fell on the floor";
+    }
+}
+
+TEST(ParticleCollisions, NothingMovesWithAZeroStepOrWithoutColliders) {
+    ogl::ParticleSystem system(settings(100, 0.0));
+    system.spawn(100);
+    system.step(kDt, kCamera);
+    std::vector<ogl::Particle> before(system.container().begin(), system.container().end());
+    EXPECT_EQ(system.collide(0.0, kYard, 0.5f), 0);
+    EXPECT_EQ(system.collide(kDt, {}, 0.5f), 0);
+    for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(system.container()[i].pos, before[i].pos);
+}
