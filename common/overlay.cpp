@@ -383,8 +383,11 @@ void Overlay::draw(App& app, int width, int height, double deltaTime, bool verbo
         ImGui::TableSetupColumn("gpu ms");
         ImGui::TableHeadersRow();
         for (const PassTimer::PassStats& p : app.passTimer().passes()) {
-            // Only passes that ran lately; the medians over their last 120 frames.
-            if (p.samples.empty() || p.samples.back().frame < app.frameIndex() - 2) continue;
+            // Every pass that ran, the medians over its last 120 frames; one that has not run in
+            // the last frames says so (lesson 16's map drawn once, a debug view turned off): its
+            // row stays, so the widgets below do not move under the pointer.
+            if (p.samples.empty()) continue;
+            const bool idle = p.samples.back().frame < app.frameIndex() - 2;
             std::vector<double> cpu, gpu;
             for (size_t i = p.samples.size() > 120 ? p.samples.size() - 120 : 0; i < p.samples.size(); ++i) {
                 cpu.push_back(p.samples[i].cpuMs);
@@ -392,7 +395,8 @@ void Overlay::draw(App& app, int width, int height, double deltaTime, bool verbo
             }
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(p.name.c_str());
+            if (idle) ImGui::Text("%s (idle)", p.name.c_str());
+            else ImGui::TextUnformatted(p.name.c_str());
             ImGui::TableNextColumn();
             ImGui::Text("%.3f", recentMedian(cpu, cpu.size()));
             ImGui::TableNextColumn();

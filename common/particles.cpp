@@ -304,6 +304,15 @@ void ParticleSystem::fillBuffers() {
     }
 }
 
+void ParticleSystem::fillAges() {
+    const bool ordered = orderValid_ && order_.size() == size_t(count_);
+    age_.resize(size_t(count_));
+    for (int i = 0; i < count_; ++i) {
+        const Particle& p = ParticlesContainer_[ordered ? order_[size_t(i)] : size_t(i)];
+        age_[size_t(i)] = std::clamp(1.0f - p.life / kParticleLife, 0.0f, 1.0f);
+    }
+}
+
 bool ParticleSystem::consistent(std::string* why) const {
     auto fail = [why](const std::string& what) {
         if (why) *why = what;

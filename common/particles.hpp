@@ -149,6 +149,11 @@ public:
     const std::vector<Particle>& container() const { return ParticlesContainer_; }
     // The draw order of the last sort(): indices into container(), ParticlesCount() of them.
     const std::vector<uint32_t>& drawOrder() const { return order_; }
+    // Lesson 18's --animate on: each drawn particle's age in [0, 1) (1 - life / kParticleLife), in
+    // the order fillBuffers() used; filled only when asked for, so a fountain without animation
+    // pays nothing for it.
+    void fillAges();
+    const float* g_particule_age_data() const { return age_.data(); }
     const float* g_particule_position_size_data() const { return positionSize_.data(); }
     const unsigned char* g_particule_color_data() const { return color_.data(); }
 
@@ -164,6 +169,7 @@ private:
     bool orderValid_ = false;
     std::vector<float> positionSize_;
     std::vector<unsigned char> color_;
+    std::vector<float> age_;
     double rate_, carry_ = 0.0;
     float gravity_;
     glm::vec3 lastCamera_ = glm::vec3(0.0f);  // step()'s, for the distances collide() changes

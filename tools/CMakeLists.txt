@@ -22,7 +22,7 @@ set(OGL_ASSET_FILES
   cube.obj cube.mtl suzanne.obj room_thickwalls.obj room.obj
   cylinder.obj cylinder.mtl diffuse.DDS normal.bmp specular.DDS
   Holstein.DDS
-  particle.DDS particle.mesh ExampleBillboard.DDS)
+  particle.DDS particle_atlas.DDS particle.mesh ExampleBillboard.DDS)
 set(OGL_ASSET_DIR ${CMAKE_BINARY_DIR}/assets)
 set_property(GLOBAL PROPERTY OGL_ASSET_FILES ${OGL_ASSET_FILES})
 set_property(GLOBAL PROPERTY OGL_ASSET_DIR ${OGL_ASSET_DIR})

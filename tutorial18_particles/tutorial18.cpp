@@ -261,8 +261,12 @@ static const GLfloat g_particle_quad_data[] = {
 // The second half: the fountain.
 struct Particles {
     std::unique_ptr<ogl::ParticleSystem> ParticlesContainer;
-    GLuint programID = 0, Texture = 0;
+    // The shaders compiled with or without the atlas's frames (ANIMATE, see Particle.vertexshader);
+    // Texture is the one drawn: particle.DDS, or with --animate on particle_atlas.DDS.
+    ogl::ShaderVariants particleShaders{"Particle.vertexshader", "Particle.fragmentshader"};
+    GLuint programID = 0, Texture = 0, particleTexture = 0, atlasTexture = 0;
     GLuint billboard_vertex_buffer = 0, particles_position_buffer = 0, particles_color_buffer = 0;
+    GLuint particles_age_buffer = 0;  // --animate on: one age a particle
     GLuint tight_vertex_buffer = 0;
     GLsizei tightCorners = 0;  // 0: no tight mesh, the quad is drawn
     Yard yard;                 // --scene yard, made when first asked for
@@ -276,22 +280,17 @@ struct Particles {
         settings.seed = app.seed();
         ParticlesContainer = std::make_unique<ogl::ParticleSystem>(settings);
 
-        programID = LoadShaders("Particle.vertexshader", "Particle.fragmentshader");
-        Texture = loadDDS("particle.DDS");
-        if (!programID || !Texture) return false;
-        CameraRight_worldspace_ID = glGetUniformLocation(programID, "CameraRight_worldspace");
-        CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
-        ViewProjMatrixID = glGetUniformLocation(programID, "VP");
-        TextureID = glGetUniformLocation(programID, "myTextureSampler");
-        ViewportHeightID = glGetUniformLocation(programID, "ViewportHeight");
+        Texture = particleTexture = loadDDS("particle.DDS");
+        if (!Texture) return false;
 
         // The quad, shared by every instance; then one x,y,z,size and one r,g,b,a per particle,
         // streamed every frame (sized there: --max-particles may change).
         billboard_vertex_buffer = makeBuffer(sizeof(g_particle_quad_data), g_particle_quad_data, GL_STATIC_DRAW);
         particles_position_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
         particles_color_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
+        particles_age_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
 
-        tightCorners = tightMesh(Texture, tight_vertex_buffer);
+        tightCorners = tightMesh(particleTexture, tight_vertex_buffer);
 
         // The attributes, once: the VAO keeps them, and orphaning keeps the buffers' names
         // (attribute 0, the corners, is set where --particle-mesh picks them).
@@ -304,6 +303,27 @@ struct Particles {
         glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)0);
         glVertexAttribDivisor(0, 0);  // particles vertices : always reuse the same 4 vertices -> 0
         glVertexAttribDivisor(2, 1);  // color : one per quad -> 1
+        glBindBuffer(GL_ARRAY_BUFFER, particles_age_buffer);
+        glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, (void*)0);  // enabled with --animate on
+        glVertexAttribDivisor(3, 1);
+        return true;
+    }
+
+    // --animate: the program and texture for it (the atlas loaded when first asked for), with the
+    // texture filter of --texture-filter, and the age attribute on only when it is read.
+    bool pickAnimation(ogl::App& app, bool animate) {
+        if (animate && !atlasTexture && !(atlasTexture = loadDDS("particle_atlas.DDS"))) return false;
+        Texture = animate ? atlasTexture : particleTexture;
+        if (!ogl::setTextureFilter(app, Texture)) return false;
+        programID = particleShaders.get({{"ANIMATE", animate}});
+        if (!programID) return false;
+        CameraRight_worldspace_ID = glGetUniformLocation(programID, "CameraRight_worldspace");
+        CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
+        ViewProjMatrixID = glGetUniformLocation(programID, "VP");
+        TextureID = glGetUniformLocation(programID, "myTextureSampler");
+        ViewportHeightID = glGetUniformLocation(programID, "ViewportHeight");
+        if (animate) glEnableVertexAttribArray(3);
+        else glDisableVertexAttribArray(3);
         return true;
     }
 
@@ -314,7 +334,7 @@ struct Particles {
         glVertexAttribDivisor(1, 1);  // positions : one per quad (its center) -> 1
     }
 
-    void draw(ogl::App& app) {
+    bool draw(ogl::App& app) {  // false: it could not (said why)
         ogl::ParticleSystem& container = *ParticlesContainer;
         // The cheap knobs, each frame; a new size keeps the particles alive.
         if (app.changed("max-particles")) container.resize(int(app.knobNumber("max-particles")));
@@ -323,6 +343,11 @@ struct Particles {
         ogl::ParticleSort sort = ogl::ParticleSort::Fast;
         ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
         const int MaxParticles = container.MaxParticles();
+        const bool animate = app.knob("animate") == "on";
+        if (app.changed({"variant", "animate"}) && !pickAnimation(app, animate)) {
+            app.fail("cannot set up --animate " + app.knob("animate"));
+            return false;
+        }
 
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         double delta = app.deltaTime();
@@ -334,7 +359,7 @@ struct Particles {
         if (inYard) {
             if (!yard.programID && !yard.make()) {
                 app.fail("cannot build the yard's shader program");
-                return;
+                return false;
             }
             auto pass = app.pass("yard");
             yard.draw(ViewProjectionMatrix);
@@ -342,7 +367,7 @@ struct Particles {
         }
 
         // Nothing alive and nothing to spawn: no particle work at all.
-        if (container.ParticlesCount() == 0 && container.rate() == 0) return;
+        if (container.ParticlesCount() == 0 && container.rate() == 0) return true;
         {
             auto pass = app.pass("particles.sim");
             container.simulate(delta, CameraPosition);
@@ -353,7 +378,7 @@ struct Particles {
             container.collide(delta, kYardBoxes, float(app.knobNumber("restitution")));
         }
         int ParticlesCount = container.ParticlesCount();
-        if (ParticlesCount == 0) return;
+        if (ParticlesCount == 0) return true;
         if (sort != ogl::ParticleSort::None) {  // far to near, before the upload: this frame's order
             auto pass = app.pass("particles.sort");
             container.sort(sort);
@@ -370,6 +395,12 @@ struct Particles {
             glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
             glBufferData(GL_ARRAY_BUFFER, MaxParticles * 4 * sizeof(GLubyte), NULL, GL_STREAM_DRAW);
             glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLubyte) * 4, container.g_particule_color_data());
+            if (animate) {  // the ages only where the atlas's frames are picked by them
+                container.fillAges();
+                glBindBuffer(GL_ARRAY_BUFFER, particles_age_buffer);
+                glBufferData(GL_ARRAY_BUFFER, MaxParticles * sizeof(GLfloat), NULL, GL_STREAM_DRAW);
+                glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLfloat), container.g_particule_age_data());
+            }
         }
         auto pass = app.fragmentCountingPass("particles.draw");  // its fragments are its cost
         glEnable(GL_BLEND);
@@ -381,7 +412,9 @@ struct Particles {
         glDepthMask(GL_FALSE);
         // The corners: the quad (GL_TRIANGLE_STRIP of 4), or the tight polygon (a fan): fewer
         // fragments for the same picture, the fountain's cost being its fragments.
-        const bool tight = app.knob("particle-mesh") == "tight" && tightCorners > 0;
+        // (The atlas's frames are not particle.DDS: the mesh was made for that, so animated
+        // particles are quads.)
+        const bool tight = !animate && app.knob("particle-mesh") == "tight" && tightCorners > 0;
         glBindBuffer(GL_ARRAY_BUFFER, tight ? tight_vertex_buffer : billboard_vertex_buffer);
         glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);
         glUseProgram(programID);
@@ -398,17 +431,19 @@ struct Particles {
         glDepthMask(GL_TRUE);  // glClear writes depth only through the mask
         glEnable(GL_DEPTH_TEST);
         glDisable(GL_BLEND);
+        return true;
     }
 
     void destroy() {
-        for (int attribute : {0, 1, 2}) {
+        for (int attribute : {0, 1, 2, 3}) {
             glVertexAttribDivisor(GLuint(attribute), 0);
             glDisableVertexAttribArray(GLuint(attribute));
         }
-        for (GLuint buffer : {billboard_vertex_buffer, particles_position_buffer, particles_color_buffer, tight_vertex_buffer})
+        for (GLuint buffer : {billboard_vertex_buffer, particles_position_buffer, particles_color_buffer, tight_vertex_buffer,
+                              particles_age_buffer})
             glDeleteBuffers(1, &buffer);
-        glDeleteProgram(programID);
-        glDeleteTextures(1, &Texture);
+        particleShaders.deleteAll();
+        for (GLuint texture : {particleTexture, atlasTexture}) glDeleteTextures(1, &texture);
         yard.destroy();
         ParticlesContainer.reset();
     }
@@ -431,6 +466,10 @@ int main(int argc, char** argv) {
                                     "particles: the text's quad, or the tight polygon of particle.mesh around the "
                                     "texture's visible texels (fewer fragments, the same picture)",
                                     {"quad", "tight"}),
+                  ogl::Knob::choice("animate", "off",
+                                    "particles: on picks each particle's frame of particle_atlas.DDS (4x4 frames of "
+                                    "a puff that swells and fades) by its age",
+                                    {"off", "on"}),
                   ogl::Knob::choice("scene", "fountain",
                                     "particles: the text's fountain alone, or in a yard (a floor and two boxes)",
                                     {"fountain", "yard"}),
@@ -472,7 +511,7 @@ int main(int argc, char** argv) {
         GLuint texture = billboard ? billboards.Texture : particles.Texture;
         if (app.changed({"variant", "texture-filter"}) && !ogl::setTextureFilter(app, texture)) break;
         if (billboard) billboards.draw(app);
-        else particles.draw(app);
+        else if (!particles.draw(app)) break;
     }
     billboards.destroy();
     particles.destroy();

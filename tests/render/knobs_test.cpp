@@ -91,7 +91,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "--variant billboards --camera 0.72,1.8,1.2,-149.04,-49.18"},
         LiveCase{"l18_max_particles", "tutorial18_particles", "max-particles", "1000", "--camera 0,-2,22,180,0"},
         LiveCase{"l18_sort", "tutorial18_particles", "sort", "none", "--max-particles 2000 --camera 0,0,5,180,0"},
-        LiveCase{"l18_scene", "tutorial18_particles", "scene", "yard", ""}),
+        LiveCase{"l18_scene", "tutorial18_particles", "scene", "yard", ""},
+        LiveCase{"l18_animate", "tutorial18_particles", "animate", "on", "", false}),
     [](const ::testing::TestParamInfo<LiveCase>& info) { return info.param.name; });
 
 TEST(LiveKnobs, ASetOfAnUnknownKnobOrABadValueIsRefusedAtTheStart) {

@@ -92,3 +92,36 @@ TEST(ParticleAssets, BillboardIsADarkFrameAroundATranslucentInside) {
         EXPECT_GT(inside[0], 80);
     }
 }
+
+// particle_atlas.DDS (--animate on): 4x4 frames of 64x64, frame 0 at the picture's top left. Each
+// frame's rim is transparent; from frame to frame the puff grows (alpha reaches farther out) and
+// thins (its centre gets more transparent).
+TEST(ParticleAssets, AtlasFramesAreAPuffThatSwellsAndFadesWithTransparentRims) {
+    Decoded d;
+    std::string error;
+    ASSERT_TRUE(generateAndDecode("particle_atlas.DDS", d, error)) << error;
+    EXPECT_EQ(d.dds.format, ogl::DdsImage::Format::DXT5);
+    ASSERT_EQ(d.dds.width, 256);
+    ASSERT_EQ(d.dds.height, 256);
+    // decodeDDS gives rows bottom first: the picture's row y is row 255 - y here.
+    auto alpha = [&](int frame, int x, int y) { return int(d.at((frame % 4) * 64 + x, 255 - ((frame / 4) * 64 + y))[3]); };
+    int previousCentre = 256, previousReach = -1;
+    for (int frame = 0; frame < 16; ++frame) {
+        for (int i = 0; i < 64; ++i) {  // the cell's border: nothing bleeds into a neighbour
+            EXPECT_EQ(alpha(frame, i, 0), 0);
+            EXPECT_EQ(alpha(frame, i, 63), 0);
+            EXPECT_EQ(alpha(frame, 0, i), 0);
+            EXPECT_EQ(alpha(frame, 63, i), 0);
+        }
+        int centre = alpha(frame, 32, 32), reach = 0;
+        for (int x = 32; x < 64; ++x)
+            if (alpha(frame, x, 32) > 8) reach = x - 32;
+        EXPECT_LT(centre, previousCentre + 4) << "frame " << frame << " thins";
+        EXPECT_GE(reach, previousReach) << "frame " << frame << " grows";
+        previousCentre = std::min(previousCentre, centre), previousReach = std::max(previousReach, reach);
+    }
+    EXPECT_GE(alpha(0, 32, 32), 245);
+    EXPECT_NEAR(alpha(15, 32, 32), 0.3 * 255, 18);
+    EXPECT_LT(alpha(0, 32 + 16, 32), 20) << "frame 0 is small";
+    EXPECT_GT(alpha(15, 32 + 16, 32), 30) << "frame 15 fills the cell";
+}

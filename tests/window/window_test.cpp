@@ -4,6 +4,7 @@
 // of what the input should have produced (golden tolerance: 8/255, at most 0.1 % of pixels).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -410,15 +411,19 @@ TEST(WindowOverlay, AClickOnACheckboxChangesTheKnobAndTheImageAndF1HidesIt) {
     ogl::Image window = load(lastWrote(lesson.log()));
 
     // The map in the bottom-left corner (side 2/5 of 768): as headless draws it, below the
-    // overlay (which grows by a row when the debug pass appears in its table).
+    // overlay (which grows by a row, under 30 px, when the debug pass appears in its table).
+    Box panel;
+    ASSERT_TRUE(overlayBox(lesson.log(), "window", panel)) << lesson.log();
+    const int top = std::max(768 - 260, panel.y + panel.h + 30);
+    ASSERT_LT(top, 768 - 100) << "the overlay covers the map";
     LessonRun shown = renderLesson("tutorial16_shadowmaps", "egl", "--size 1024x768 --show-shadowmap " + pose);
     LessonRun plain = renderLesson("tutorial16_shadowmaps", "egl", "--size 1024x768 " + pose);
     ASSERT_EQ(shown.exitCode, 0) << shown.output;
-    auto corner = [](const ogl::Image& im) {
+    auto corner = [top](const ogl::Image& im) {
         ogl::Image c;
         c.width = 307;
-        c.height = 260;
-        for (int y = 768 - 260; y < 768; ++y)
+        c.height = 768 - top;
+        for (int y = top; y < 768; ++y)
             for (int x = 0; x < 307; ++x) c.rgb.insert(c.rgb.end(), im.at(x, y), im.at(x, y) + 3);
         return c;
     };

@@ -137,6 +137,10 @@ const std::vector<Asset>& assets() {
              static const Canvas c = makeParticle(64);
              return &c;
          }, DxtFormat::DXT5)},
+        {"particle_atlas.DDS", dds([](Context&, std::string&) {
+             static const Canvas c = makeParticleAtlas(64);
+             return &c;
+         }, DxtFormat::DXT5)},
         {"particle.mesh", text([] { return makeParticleMesh(makeParticle(64)); }, "the tight particle's corners")},
         {"ExampleBillboard.DDS", dds([](Context&, std::string&) {
              static const Canvas c = makeHealthBar();

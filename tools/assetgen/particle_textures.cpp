@@ -22,6 +22,25 @@ Canvas makeParticle(int size) {
     return c;
 }
 
+Canvas makeParticleAtlas(int cell) {
+    Canvas c(4 * cell, 4 * cell, Color{255, 255, 255, 0});
+    const float half = 0.5f * float(cell);
+    for (int frame = 0; frame < 16; ++frame) {
+        const float age = float(frame) / 15.0f;
+        const float radius = half * (0.4f + 0.6f * age) - 1.0f;  // a texel of rim kept clear
+        const float peak = 1.0f - 0.7f * age;
+        const int x0 = (frame % 4) * cell, y0 = (frame / 4) * cell;
+        for (int y = 0; y < cell; ++y)
+            for (int x = 0; x < cell; ++x) {
+                float dx = (float(x) + 0.5f - half) / radius, dy = (float(y) + 0.5f - half) / radius;
+                float r2 = dx * dx + dy * dy;
+                float a = r2 < 1.0f ? peak * (1.0f - r2) * (1.0f - r2) : 0.0f;
+                c.set(x0 + x, y0 + y, Color{255, 255, 255, uint8_t(std::lround(255.0f * a))});
+            }
+    }
+    return c;
+}
+
 std::string makeParticleMesh(const Canvas& particle) {
     const int w = particle.width(), h = particle.height();
     const float cx = 0.5f * float(w), cy = 0.5f * float(h);

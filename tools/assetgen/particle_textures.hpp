@@ -9,6 +9,13 @@ namespace assetgen {
 // falling smoothly to 0 with zero slope at the edge circle, 0 in the corners.
 Canvas makeParticle(int size);
 
+// particle_atlas.DDS (lesson 18's --animate on): a puff's life in 4x4 frames of `cell` x `cell`,
+// frame 0 top left, row by row to frame 15 bottom right: white, its alpha the particle's
+// (1 - r²)² on a radius growing from 40 % to 100 % of the cell's half side, and fading as it grows
+// (peak alpha from 1 down to 0.3), so that a particle swells and thins out as it ages. Every
+// cell's rim is transparent: coarse mip levels blend neighbouring frames only where both are 0.
+Canvas makeParticleAtlas(int cell);
+
 // particle.mesh: the tight particle of lesson 18 (--particle-mesh tight), one "u v" line a corner,
 // counter-clockwise: the octagon around the smallest circle (about the centre) that holds every
 // texel of `particle` with alpha > 0, grown by half a texel for bilinear filtering, clipped to
