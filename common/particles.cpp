@@ -286,10 +286,11 @@ void ParticleSystem::sort(ParticleSort mode) {
     }
 }
 
-void ParticleSystem::fillBuffers() {
+void ParticleSystem::fillBuffers(bool ages) {
     const bool ordered = orderValid_ && order_.size() == size_t(count_);
     float* xyzs = positionSize_.data();
     unsigned char* rgba = color_.data();
+    if (ages) age_.resize(size_t(count_));
     for (int i = 0; i < count_; ++i) {
         const Particle& p = ParticlesContainer_[ordered ? order_[size_t(i)] : size_t(i)];
         // Fill the GPU buffer
@@ -301,15 +302,7 @@ void ParticleSystem::fillBuffers() {
         rgba[4 * i + 1] = p.g;
         rgba[4 * i + 2] = p.b;
         rgba[4 * i + 3] = p.a;
-    }
-}
-
-void ParticleSystem::fillAges() {
-    const bool ordered = orderValid_ && order_.size() == size_t(count_);
-    age_.resize(size_t(count_));
-    for (int i = 0; i < count_; ++i) {
-        const Particle& p = ParticlesContainer_[ordered ? order_[size_t(i)] : size_t(i)];
-        age_[size_t(i)] = std::clamp(1.0f - p.life / kParticleLife, 0.0f, 1.0f);
+        if (ages) age_[size_t(i)] = std::clamp(1.0f - p.life / kParticleLife, 0.0f, 1.0f);
     }
 }
 

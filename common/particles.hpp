@@ -131,8 +131,10 @@ public:
     void sort(ParticleSort mode);
     // Fills g_particule_position_size_data (x, y, z, size) and g_particule_color_data (r, g, b, a)
     // for the live particles in the order of the last sort() (spawn order if not sorted since
-    // the last step).
-    void fillBuffers();
+    // the last step); with `ages` (lesson 18's --animate on) g_particule_age_data too, each
+    // particle's age in [0, 1) (1 - life / kParticleLife); without, a fountain that does not
+    // animate pays nothing for it.
+    void fillBuffers(bool ages = false);
 
     // Changes while it runs (--set, the overlay): rate and gravity apply from the next frame;
     // a new size keeps the live particles, the oldest first, as many as fit.
@@ -149,10 +151,6 @@ public:
     const std::vector<Particle>& container() const { return ParticlesContainer_; }
     // The draw order of the last sort(): indices into container(), ParticlesCount() of them.
     const std::vector<uint32_t>& drawOrder() const { return order_; }
-    // Lesson 18's --animate on: each drawn particle's age in [0, 1) (1 - life / kParticleLife), in
-    // the order fillBuffers() used; filled only when asked for, so a fountain without animation
-    // pays nothing for it.
-    void fillAges();
     const float* g_particule_age_data() const { return age_.data(); }
     const float* g_particule_position_size_data() const { return positionSize_.data(); }
     const unsigned char* g_particule_color_data() const { return color_.data(); }

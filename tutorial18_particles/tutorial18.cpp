@@ -385,7 +385,7 @@ struct Particles {
         }
         {
             auto pass = app.pass("particles.upload");
-            container.fillBuffers();
+            container.fillBuffers(animate);  // the ages too, where the atlas's frames are picked by them
             // Buffer orphaning: a fresh store each frame, so the driver need not wait for the GPU
             // to finish drawing the last one (http://www.opengl.org/wiki/Buffer_Object_Streaming).
             glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
@@ -395,8 +395,7 @@ struct Particles {
             glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
             glBufferData(GL_ARRAY_BUFFER, MaxParticles * 4 * sizeof(GLubyte), NULL, GL_STREAM_DRAW);
             glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLubyte) * 4, container.g_particule_color_data());
-            if (animate) {  // the ages only where the atlas's frames are picked by them
-                container.fillAges();
+            if (animate) {
                 glBindBuffer(GL_ARRAY_BUFFER, particles_age_buffer);
                 glBufferData(GL_ARRAY_BUFFER, MaxParticles * sizeof(GLfloat), NULL, GL_STREAM_DRAW);
                 glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLfloat), container.g_particule_age_data());
