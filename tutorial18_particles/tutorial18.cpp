@@ -159,7 +159,8 @@ static const std::vector<ogl::ParticleCollider> kYardBoxes = {
 };
 
 struct Yard {
-    GLuint programID = 0, vertexbuffer = 0, colorbuffer = 0, MatrixID = 0;
+    // Its own vertex array: its attributes 0 and 1 are not the particles' (per-instance) ones.
+    GLuint VertexArrayID = 0, programID = 0, vertexbuffer = 0, colorbuffer = 0, MatrixID = 0;
     GLsizei vertexCount = 0;
 
     bool make() {
@@ -186,24 +187,33 @@ struct Yard {
         vertexCount = GLsizei(positions.size());
         vertexbuffer = makeBuffer(GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data(), GL_STATIC_DRAW);
         colorbuffer = makeBuffer(GLsizeiptr(colors.size() * sizeof(glm::vec3)), colors.data(), GL_STATIC_DRAW);
+        GLint lessonVertexArray = 0;
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &lessonVertexArray);
+        glGenVertexArrays(1, &VertexArrayID);
+        glBindVertexArray(VertexArrayID);
+        glEnableVertexAttribArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glEnableVertexAttribArray(1);
+        glBindBuffer(GL_ARRAY_BUFFER, colorbuffer);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glBindVertexArray(GLuint(lessonVertexArray));
         return true;
     }
 
     // Opaque, before the particles: its depth hides the particles behind it.
     void draw(const glm::mat4& ViewProjectionMatrix) {
-        glDisableVertexAttribArray(2);  // the particles' colours: not this shader's
+        GLint lessonVertexArray = 0;
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &lessonVertexArray);
+        glBindVertexArray(VertexArrayID);
         glUseProgram(programID);
         glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
-        glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-        glBindBuffer(GL_ARRAY_BUFFER, colorbuffer);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-        glVertexAttribDivisor(1, 0);  // attribute 1 is per instance for the particles
         glDrawArrays(GL_TRIANGLES, 0, vertexCount);
-        glEnableVertexAttribArray(2);
+        glBindVertexArray(GLuint(lessonVertexArray));
     }
 
     void destroy() {
+        glDeleteVertexArrays(1, &VertexArrayID);
         for (GLuint buffer : {vertexbuffer, colorbuffer}) glDeleteBuffers(1, &buffer);
         glDeleteProgram(programID);
         *this = Yard();
@@ -296,12 +306,14 @@ struct Particles {
         // (attribute 0, the corners, is set where --particle-mesh picks them).
         glEnableVertexAttribArray(0);
         glEnableVertexAttribArray(1);
-        pointPositions();
+        glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
+        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);  // x + y + z + size => 4
         glEnableVertexAttribArray(2);
         glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
         // normalized: the unsigned char[4] arrives in the shader as a vec4 in 0..1
         glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)0);
         glVertexAttribDivisor(0, 0);  // particles vertices : always reuse the same 4 vertices -> 0
+        glVertexAttribDivisor(1, 1);  // positions : one per quad (its center) -> 1
         glVertexAttribDivisor(2, 1);  // color : one per quad -> 1
         glBindBuffer(GL_ARRAY_BUFFER, particles_age_buffer);
         glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, (void*)0);  // enabled with --animate on
@@ -325,13 +337,6 @@ struct Particles {
         if (animate) glEnableVertexAttribArray(3);
         else glDisableVertexAttribArray(3);
         return true;
-    }
-
-    // Attribute 1, the centres and sizes (the yard borrows it for its colours).
-    void pointPositions() {
-        glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
-        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);  // x + y + z + size => 4
-        glVertexAttribDivisor(1, 1);  // positions : one per quad (its center) -> 1
     }
 
     bool draw(ogl::App& app) {  // false: it could not (said why)
@@ -363,7 +368,6 @@ struct Particles {
             }
             auto pass = app.pass("yard");
             yard.draw(ViewProjectionMatrix);
-            pointPositions();
         }
 
         // Nothing alive and nothing to spawn: no particle work at all.
