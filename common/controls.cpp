@@ -50,7 +50,7 @@ void Controls::update(const InputState& in) {
     fov_ = glm::clamp(fov_ - 5.0f * float(in.scroll), kMinFoV, kMaxFoV);
 
     float aspect = in.height > 0 ? float(in.width) / float(in.height) : 4.0f / 3.0f;
-    projection_ = glm::perspective(glm::radians(fov_), aspect, 0.1f, 100.0f);
+    projection_ = glm::perspective(glm::radians(fov_), aspect, 0.1f, farPlane);
     // Camera matrix
     view_ = glm::lookAt(position, position + dir, up);
 }

@@ -37,6 +37,7 @@ public:
     float initialFoV = 45.0f;
     float speed = 3.0f;             // 3 units / second
     float mouseSpeed = 0.005f;      // radians per pixel
+    float farPlane = 100.0f;        // the text's 100 units; lesson 16's field needs 1000
     static constexpr float kMaxPitch = 1.5690f;        // 89.9°
     static constexpr float kMinFoV = 15.0f, kMaxFoV = 90.0f;
 

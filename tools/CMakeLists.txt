@@ -19,7 +19,7 @@ set_target_properties(assetgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 # The files assetgen writes (`assetgen --list`; the test below keeps the two lists equal).
 set(OGL_ASSET_FILES
   uvtemplate.bmp uvtemplate.tga uvtemplate.DDS uvmap.DDS
-  cube.obj cube.mtl suzanne.obj room_thickwalls.obj room.obj
+  cube.obj cube.mtl suzanne.obj room_thickwalls.obj shadow_field.obj room.obj
   cylinder.obj cylinder.mtl diffuse.DDS normal.bmp specular.DDS
   Holstein.DDS
   particle.DDS particle_atlas.DDS particle.mesh ExampleBillboard.DDS)
@@ -81,3 +81,12 @@ if(OGL_BUILD_TESTS)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/assetgen/check_list.cmake)
   set_tests_properties(assetgen.ListMatchesCMake PROPERTIES LABELS unit)
 endif()
+
+# shadowtruth: lesson 16's shadows against ray-traced ones, through the baker's BVH.
+add_library(shadow_truth STATIC shadowtruth/truth.cpp)
+target_link_libraries(shadow_truth PUBLIC lightmap_bake ogl_common Threads::Threads)
+target_compile_options(shadow_truth PRIVATE ${OGL_WARNINGS})
+add_executable(shadowtruth shadowtruth/main.cpp)
+target_link_libraries(shadowtruth PRIVATE shadow_truth)
+target_compile_options(shadowtruth PRIVATE ${OGL_WARNINGS})
+set_target_properties(shadowtruth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)

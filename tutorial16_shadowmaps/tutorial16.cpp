@@ -3,7 +3,9 @@
 // its depth seen from the light with the depth the map holds there. --variant simple is the
 // text's first try, acne and all; --variant full has the fixes the text goes on to make.
 // Going further: the map is drawn only when what it holds changes (--shadow-update), and
-// --moving on adds a caster that moves (moving_box.cpp), so that it changes every frame.
+// --moving on adds a caster that moves (moving_box.cpp), so that it changes every frame;
+// --scene field is 1 km wide, too wide for one fixed box of light, and --light-frustum fit and
+// --cascades fit boxes to what the camera sees (cascades.cpp).
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -21,6 +23,7 @@ using namespace glm;
 #include "common/shader.hpp"
 #include "common/texture.hpp"
 #include "common/vboindexer.hpp"
+#include "cascades.hpp"
 #include "moving_box.hpp"
 
 static const std::vector<std::string> kFilters = {"hard", "pcf", "poisson4", "poisson16", "stratified"};
@@ -60,6 +63,46 @@ static void deleteShadowMap(ShadowMap& m) {
     m = ShadowMap();
 }
 
+// The scene's model in the lesson's four buffers (the text's loading steps), and its bounds.
+struct Scene {
+    GLuint vertexbuffer = 0, uvbuffer = 0, normalbuffer = 0, elementbuffer = 0;
+    GLsizei indexCount = 0;
+    GLenum indexType = GL_UNSIGNED_INT;
+    Bounds bounds;
+};
+
+static bool loadScene(const char* path, Scene& scene) {
+    std::vector<glm::vec3> vertices, normals;
+    std::vector<glm::vec2> uvs;
+    if (!loadOBJ(path, vertices, uvs, normals)) return false;
+    std::vector<unsigned int> indices;
+    std::vector<glm::vec3> indexed_vertices, indexed_normals;
+    std::vector<glm::vec2> indexed_uvs;
+    indexVBO(vertices, uvs, normals, indices, indexed_vertices, indexed_uvs, indexed_normals);
+    std::vector<uint8_t> indexBytes;
+    scene.indexType = ogl::packIndices(indices, indexBytes);
+    scene.indexCount = GLsizei(indices.size());
+    scene.bounds = {indexed_vertices[0], indexed_vertices[0]};
+    for (const glm::vec3& v : indexed_vertices)
+        scene.bounds.lo = glm::min(scene.bounds.lo, v), scene.bounds.hi = glm::max(scene.bounds.hi, v);
+
+    if (!scene.vertexbuffer) {
+        glGenBuffers(1, &scene.vertexbuffer);
+        glGenBuffers(1, &scene.uvbuffer);
+        glGenBuffers(1, &scene.normalbuffer);
+        glGenBuffers(1, &scene.elementbuffer);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, scene.vertexbuffer);
+    glBufferData(GL_ARRAY_BUFFER, indexed_vertices.size() * sizeof(glm::vec3), &indexed_vertices[0], GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, scene.uvbuffer);
+    glBufferData(GL_ARRAY_BUFFER, indexed_uvs.size() * sizeof(glm::vec2), &indexed_uvs[0], GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, scene.normalbuffer);
+    glBufferData(GL_ARRAY_BUFFER, indexed_normals.size() * sizeof(glm::vec3), &indexed_normals[0], GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, scene.elementbuffer);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, indexBytes.size(), indexBytes.data(), GL_STATIC_DRAW);
+    return true;
+}
+
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 16 - Shadows",
                  {ogl::cameraKnob(),
@@ -93,6 +136,20 @@ int main(int argc, char** argv) {
                   ogl::Knob::choice("moving", "off", "on: a box flies over the room and casts a shadow (the map is "
                                                      "then drawn every frame)",
                                     {"off", "on"}),
+                  ogl::Knob::choice("scene", "room",
+                                    "room: the lesson's; field: a ground 1 km wide with poles, boxes and towers "
+                                    "from 3 m to 450 m away (its fixed light box holds all of it)",
+                                    {"room", "field"}),
+                  ogl::Knob::choice("light-frustum", "fixed",
+                                    "fixed: one box of light that holds the whole scene, as the text; fit: a box "
+                                    "fitted to what the camera sees, each frame (directional light, full variant)",
+                                    {"fixed", "fit"}),
+                  ogl::Knob::integer("cascades", 1, "2..4: that many fitted boxes, near ones small, far ones large "
+                                                    "(directional light, full variant, whatever --light-frustum)",
+                                     1, CascadedShadowMap::kMaxCascades),
+                  ogl::Knob::flag("show-cascades", "tint each cascade: red, green, blue, yellow (with fitted maps)"),
+                  ogl::Knob::flag("show-visibility", "draw only the shadow test's visibility: white lit, 0.2 grey in "
+                                                     "full shadow (full variant; for tools/shadowtruth)"),
                   ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
@@ -112,36 +169,14 @@ int main(int argc, char** argv) {
     ogl::ShaderVariants fullShaders("ShadowMapping.vertexshader", "ShadowMapping.fragmentshader");
     ogl::ShaderVariants simpleShaders("ShadowMapping_SimpleVersion.vertexshader",
                                       "ShadowMapping_SimpleVersion.fragmentshader");
+    ogl::ShaderVariants quadShaders("Passthrough.vertexshader", "SimpleTexture.fragmentshader");
     GLuint depthProgramID = LoadShaders("DepthRTT.vertexshader", "DepthRTT.fragmentshader");
-    GLuint quad_programID = LoadShaders("Passthrough.vertexshader", "SimpleTexture.fragmentshader");
-    if (!depthProgramID || !quad_programID) return app.fail("cannot build the shader programs");
+    if (!depthProgramID) return app.fail("cannot build the shader programs");
     GLuint depthMatrixID = glGetUniformLocation(depthProgramID, "depthMVP");
 
     GLuint Texture = loadDDS("uvmap.DDS");
     if (!Texture) return app.fail("cannot load the texture");
-    std::vector<glm::vec3> vertices, normals;
-    std::vector<glm::vec2> uvs;
-    if (!loadOBJ("room_thickwalls.obj", vertices, uvs, normals)) return app.fail("cannot load the room");
-    std::vector<unsigned int> indices;
-    std::vector<glm::vec3> indexed_vertices, indexed_normals;
-    std::vector<glm::vec2> indexed_uvs;
-    indexVBO(vertices, uvs, normals, indices, indexed_vertices, indexed_uvs, indexed_normals);
-    std::vector<uint8_t> indexBytes;
-    GLenum indexType = ogl::packIndices(indices, indexBytes);
-
-    GLuint vertexbuffer, uvbuffer, normalbuffer, elementbuffer;
-    glGenBuffers(1, &vertexbuffer);
-    glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
-    glBufferData(GL_ARRAY_BUFFER, indexed_vertices.size() * sizeof(glm::vec3), &indexed_vertices[0], GL_STATIC_DRAW);
-    glGenBuffers(1, &uvbuffer);
-    glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
-    glBufferData(GL_ARRAY_BUFFER, indexed_uvs.size() * sizeof(glm::vec2), &indexed_uvs[0], GL_STATIC_DRAW);
-    glGenBuffers(1, &normalbuffer);
-    glBindBuffer(GL_ARRAY_BUFFER, normalbuffer);
-    glBufferData(GL_ARRAY_BUFFER, indexed_normals.size() * sizeof(glm::vec3), &indexed_normals[0], GL_STATIC_DRAW);
-    glGenBuffers(1, &elementbuffer);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, indexBytes.size(), indexBytes.data(), GL_STATIC_DRAW);
+    Scene room;  // loaded in the loop, for --scene
 
     // Sampler objects say how the map is read, so one texture serves two readers. The text
     // leaves out what sampler2DShadow needs: compare mode (the lookup compares the depth it is
@@ -182,12 +217,13 @@ int main(int argc, char** argv) {
     glGenBuffers(1, &quad_vertexbuffer);
     glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_quad_vertex_buffer_data), g_quad_vertex_buffer_data, GL_STATIC_DRAW);
-    glUseProgram(quad_programID);
-    glUniform1i(glGetUniformLocation(quad_programID, "depthTexture"), 1);
 
     ShadowMap shadowMap;
+    CascadedShadowMap cascadedMap;
     MovingBox box;
     GLuint programID = 0, MatrixID = 0, ViewMatrixID = 0, ModelMatrixID = 0, DepthBiasID = 0;
+    float biasScale = 1.0f;  // 30 m / the fixed box's depth range (the text's box: 1)
+    glm::mat4 lastView(0.0f), lastProjection(0.0f);
     while (app.frame()) {
         const bool simple = app.knob("variant") == "simple";
         const bool shadows = app.knob("shadows") == "on";
@@ -195,20 +231,36 @@ int main(int argc, char** argv) {
         const std::string filter = app.knob("filter");
         const int shadowSize = int(app.knobNumber("shadow-size"));
         const bool moving = app.knob("moving") == "on";
+        const bool field = app.knob("scene") == "field";
+        const int cascades = int(app.knobNumber("cascades"));
+        // Fitted boxes (one, or a cascade of them) for the directional light in the full variant;
+        // the spot light keeps its frustum and the simple variant the text's box.
+        const bool fitted = !simple && !spot && (app.knob("light-frustum") == "fit" || cascades > 1);
         if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
         if (moving && !box.made()) box.make();
         glm::mat4 boxModelMatrix = MovingBox::modelMatrix(app.time());
 
         // What the knobs rebuild, when they change (the first frame too).
-        if (app.changed({"shadows", "shadow-size"})) {
+        if (app.changed("scene")) {
+            const char* path = field ? "shadow_field.obj" : "room_thickwalls.obj";
+            if (!loadScene(path, room)) {
+                app.fail(std::string("cannot load the scene ") + path);
+                break;
+            }
+            ogl::controls().farPlane = field ? 1000.0f : 100.0f;  // the field reaches 700 m
+        }
+        const bool newMap = app.changed({"shadows", "shadow-size", "light-frustum", "cascades", "variant", "light"});
+        if (newMap) {
             deleteShadowMap(shadowMap);
-            std::string error = shadows ? makeShadowMap(shadowMap, shadowSize) : "";
+            cascadedMap.destroy();
+            std::string error;
+            if (shadows) error = fitted ? cascadedMap.make(cascades, shadowSize) : makeShadowMap(shadowMap, shadowSize);
             if (!error.empty()) {
                 app.fail(error);
                 break;
             }
         }
-        if (app.changed("light")) {  // GLM now takes radians where the text's took degrees
+        if (app.changed({"light", "scene"})) {  // GLM now takes radians where the text's took degrees
             glm::mat4 depthProjectionMatrix = glm::ortho<float>(-10, 10, -10, 10, -10, 20);
             glm::mat4 depthViewMatrix = glm::lookAt(lightInvDir, glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
             if (spot) {
@@ -217,14 +269,27 @@ int main(int argc, char** argv) {
             }
             glm::mat4 depthModelMatrix = glm::mat4(1.0);
             depthMVP = depthProjectionMatrix * depthViewMatrix * depthModelMatrix;
+            biasScale = 1.0f;
+            if (field && !spot) {  // the text's box, grown to hold the whole field
+                LightBox whole = boxAround(room.bounds, lightInvDir);
+                depthMVP = whole.viewProjection, biasScale = 30.0f / whole.depthRange;
+            }
             depthBiasMVP = biasMatrix * depthMVP;
         }
+
+        // The camera, before the depth pass: fitted boxes follow it.
+        computeMatricesFromInputs();
+        glm::mat4 ProjectionMatrix = getProjectionMatrix();
+        glm::mat4 ViewMatrix = getViewMatrix();
+        const bool cameraMoved = ViewMatrix != lastView || ProjectionMatrix != lastProjection;
+        lastView = ViewMatrix, lastProjection = ProjectionMatrix;
         if (app.changed("filter")) {
             GLint filtering = filter == "hard" ? GL_NEAREST : GL_LINEAR;
             glSamplerParameteri(shadowSampler, GL_TEXTURE_MAG_FILTER, filtering);
             glSamplerParameteri(shadowSampler, GL_TEXTURE_MIN_FILTER, filtering);
         }
-        if (app.changed({"variant", "shadows", "light", "filter", "bias", "early-bail"})) {
+        if (app.changed({"variant", "shadows", "light", "filter", "bias", "early-bail", "light-frustum", "cascades",
+                         "show-cascades", "show-visibility"})) {
             // The program for these settings (see ShadowMapping.fragmentshader), with its uniforms.
             const std::string bias = app.knob("bias");
             ogl::Defines defines = {{"SHADOWS", shadows}, {"SPOT_LIGHT", spot}};
@@ -232,6 +297,9 @@ int main(int argc, char** argv) {
                 defines.push_back({"FILTER", int(std::find(kFilters.begin(), kFilters.end(), filter) - kFilters.begin())});
                 defines.push_back({"BIAS", bias == "slope" ? 2 : bias == "fixed" ? 1 : 0});
                 defines.push_back({"EARLY_BAIL", app.knobOn("early-bail")});
+                defines.push_back({"CASCADES", shadows && fitted ? cascades : 0});
+                defines.push_back({"SHOW_CASCADES", app.knobOn("show-cascades")});
+                defines.push_back({"SHOW_VISIBILITY", app.knobOn("show-visibility")});
             }
             programID = (simple ? simpleShaders : fullShaders).get(defines);
             if (!programID) {
@@ -250,37 +318,54 @@ int main(int argc, char** argv) {
             glUniform1f(glGetUniformLocation(programID, "LightPower"), 1.0f);  // upstream's, for a directional light
             glUniform1i(glGetUniformLocation(programID, "myTextureSampler"), 0);
             glUniform1i(glGetUniformLocation(programID, "shadowMap"), 1);
+            glUniform1i(glGetUniformLocation(programID, "shadowMaps"), 1);  // the cascades' array, there too
         }
 
         // The map holds the casters as the light sees them: the text draws it every frame, but the
         // room and the light stand still, so on-change draws it when the map is new, the light or
         // the faces it keeps (--variant, --cull) change, or something moves; else the last frame's
-        // map is still right. (The camera does not matter to a fixed light box.)
-        const bool redrawMap = app.knob("shadow-update") == "every-frame" || moving ||
-                               app.changed({"shadows", "shadow-size", "light", "variant", "cull", "moving"});
+        // map is still right. (The camera does not matter to a fixed light box; fitted boxes
+        // follow it.)
+        const bool redrawMap = app.knob("shadow-update") == "every-frame" || moving || newMap ||
+                               app.changed({"cull", "moving", "scene"}) || (fitted && cameraMoved);
         if (shadows && redrawMap) {
             auto pass = app.pass("shadow");
-            // Render to our framebuffer, all of the shadow map.
-            glBindFramebuffer(GL_FRAMEBUFFER, shadowMap.FramebufferName);
-            glViewport(0, 0, shadowSize, shadowSize);
-            glClear(GL_DEPTH_BUFFER_BIT);
             // --cull front: only the faces turned away from the light go into the map, a thick
             // wall's depth from its lit side, so lit surfaces never compare with themselves.
             // (The simple variant culls back faces, as the text's first try.)
             glCullFace(simple || app.knob("cull") == "back" ? GL_BACK : GL_FRONT);
             glUseProgram(depthProgramID);
-            glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &depthMVP[0][0]);
             glEnableVertexAttribArray(0);
-            glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
-            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
-            glDrawElements(GL_TRIANGLES, GLsizei(indices.size()), indexType, (void*)0);
-            if (moving) {
-                glm::mat4 boxDepthMVP = depthMVP * boxModelMatrix;
-                glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &boxDepthMVP[0][0]);
-                glBindBuffer(GL_ARRAY_BUFFER, box.vertexbuffer);
+            // Everything that casts, seen through one box of light.
+            auto drawCasters = [&](const glm::mat4& depthVP) {
+                glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &depthVP[0][0]);
+                glBindBuffer(GL_ARRAY_BUFFER, room.vertexbuffer);
                 glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-                glDrawArrays(GL_TRIANGLES, 0, MovingBox::vertexCount);
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, room.elementbuffer);
+                glDrawElements(GL_TRIANGLES, room.indexCount, room.indexType, (void*)0);
+                if (moving) {
+                    glm::mat4 boxDepthMVP = depthVP * boxModelMatrix;
+                    glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &boxDepthMVP[0][0]);
+                    glBindBuffer(GL_ARRAY_BUFFER, box.vertexbuffer);
+                    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+                    glDrawArrays(GL_TRIANGLES, 0, MovingBox::vertexCount);
+                }
+            };
+            if (fitted) {  // each cascade's box, fitted to its slice of the view, into its layer
+                cascadedMap.fit(ViewMatrix, glm::radians(ogl::controls().fieldOfView()),
+                                float(app.width()) / float(app.height()), ogl::controls().farPlane, room.bounds,
+                                lightInvDir);
+                for (int i = 0; i < cascadedMap.count; ++i) {
+                    cascadedMap.bindLayer(i);
+                    glClear(GL_DEPTH_BUFFER_BIT);
+                    drawCasters(cascadedMap.boxes[size_t(i)].viewProjection);
+                }
+            } else {
+                // Render to our framebuffer, all of the shadow map.
+                glBindFramebuffer(GL_FRAMEBUFFER, shadowMap.FramebufferName);
+                glViewport(0, 0, shadowSize, shadowSize);
+                glClear(GL_DEPTH_BUFFER_BIT);
+                drawCasters(depthMVP);
             }
             glDisableVertexAttribArray(0);
         }
@@ -293,33 +378,48 @@ int main(int argc, char** argv) {
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             glUseProgram(programID);
 
-            computeMatricesFromInputs();
-            glm::mat4 ProjectionMatrix = getProjectionMatrix();
-            glm::mat4 ViewMatrix = getViewMatrix();
             glm::mat4 ModelMatrix = glm::mat4(1.0);
             glm::mat4 MVP = ProjectionMatrix * ViewMatrix * ModelMatrix;
             glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
             glUniformMatrix4fv(ModelMatrixID, 1, GL_FALSE, &ModelMatrix[0][0]);
             glUniformMatrix4fv(ViewMatrixID, 1, GL_FALSE, &ViewMatrix[0][0]);
             glUniformMatrix4fv(DepthBiasID, 1, GL_FALSE, &depthBiasMVP[0][0]);
+            if (fitted && shadows) {  // every cascade's box, from world space, and where it ends
+                glm::mat4 depthBiasVP[CascadedShadowMap::kMaxCascades];
+                float cascadeFar[CascadedShadowMap::kMaxCascades], biasScales[CascadedShadowMap::kMaxCascades];
+                for (int i = 0; i < cascadedMap.count; ++i) {
+                    const LightBox& b = cascadedMap.boxes[size_t(i)];
+                    depthBiasVP[i] = biasMatrix * b.viewProjection;
+                    cascadeFar[i] = b.splitFar, biasScales[i] = 30.0f / b.depthRange;
+                }
+                glUniformMatrix4fv(glGetUniformLocation(programID, "DepthBiasVP"), cascadedMap.count, GL_FALSE,
+                                   &depthBiasVP[0][0][0]);
+                glUniform1fv(glGetUniformLocation(programID, "CascadeFar"), cascadedMap.count, cascadeFar);
+                glUniform1fv(glGetUniformLocation(programID, "BiasScale"), cascadedMap.count, biasScales);
+            } else {
+                glUniform1f(glGetUniformLocation(programID, "BiasScale"), biasScale);
+            }
 
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, Texture);
             glActiveTexture(GL_TEXTURE1);  // the shadow map, read through the sampler the shader expects
-            glBindTexture(GL_TEXTURE_2D, shadowMap.depthTexture);
+            if (fitted)
+                glBindTexture(GL_TEXTURE_2D_ARRAY, cascadedMap.depthTextures);
+            else
+                glBindTexture(GL_TEXTURE_2D, shadowMap.depthTexture);
             glBindSampler(1, simple ? plainSampler : shadowSampler);
 
             glEnableVertexAttribArray(0);
-            glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
+            glBindBuffer(GL_ARRAY_BUFFER, room.vertexbuffer);
             glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
             glEnableVertexAttribArray(1);
-            glBindBuffer(GL_ARRAY_BUFFER, uvbuffer);
+            glBindBuffer(GL_ARRAY_BUFFER, room.uvbuffer);
             glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, (void*)0);
             glEnableVertexAttribArray(2);
-            glBindBuffer(GL_ARRAY_BUFFER, normalbuffer);
+            glBindBuffer(GL_ARRAY_BUFFER, room.normalbuffer);
             glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
-            glDrawElements(GL_TRIANGLES, GLsizei(indices.size()), indexType, (void*)0);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, room.elementbuffer);
+            glDrawElements(GL_TRIANGLES, room.indexCount, room.indexType, (void*)0);
             if (moving) {  // the same shader, with the box's model matrix in each matrix it takes
                 glm::mat4 boxMVP = ProjectionMatrix * ViewMatrix * boxModelMatrix;
                 glm::mat4 boxDepthBiasMVP = depthBiasMVP * boxModelMatrix;
@@ -340,34 +440,45 @@ int main(int argc, char** argv) {
         if (shadows && app.knobOn("show-shadowmap")) {
             auto pass = app.pass("debug");
             // The map in the bottom-left corner, over the scene (no depth test), through the
-            // sampler without compare mode.
-            int side = std::min(app.width(), app.height()) * 2 / 5;
-            glViewport(0, 0, side, side);
-            glDisable(GL_DEPTH_TEST);
+            // sampler without compare mode; fitted maps side by side, cascade 0 first.
+            GLuint quad_programID = quadShaders.get({{"LAYERED", fitted}});
+            if (!quad_programID) {
+                app.fail("cannot build the shader program");
+                break;
+            }
             glUseProgram(quad_programID);
+            glUniform1i(glGetUniformLocation(quad_programID, "depthTexture"), 1);
+            glDisable(GL_DEPTH_TEST);
             glBindSampler(1, plainSampler);
             glEnableVertexAttribArray(0);
             glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
             glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-            glDrawArrays(GL_TRIANGLES, 0, 6);
+            const int maps = fitted ? cascadedMap.count : 1;
+            const int side = std::min(std::min(app.width(), app.height()) * 2 / 5, app.width() / maps);
+            for (int i = 0; i < maps; ++i) {
+                glViewport(i * side, 0, side, side);
+                glUniform1i(glGetUniformLocation(quad_programID, "layer"), i);
+                glDrawArrays(GL_TRIANGLES, 0, 6);
+            }
             glDisableVertexAttribArray(0);
             glEnable(GL_DEPTH_TEST);
         }
     }
 
     deleteShadowMap(shadowMap);
+    cascadedMap.destroy();
     box.destroy();
     glDeleteSamplers(1, &shadowSampler);
     glDeleteSamplers(1, &plainSampler);
     glDeleteBuffers(1, &quad_vertexbuffer);
-    glDeleteBuffers(1, &vertexbuffer);
-    glDeleteBuffers(1, &uvbuffer);
-    glDeleteBuffers(1, &normalbuffer);
-    glDeleteBuffers(1, &elementbuffer);
+    glDeleteBuffers(1, &room.vertexbuffer);
+    glDeleteBuffers(1, &room.uvbuffer);
+    glDeleteBuffers(1, &room.normalbuffer);
+    glDeleteBuffers(1, &room.elementbuffer);
     fullShaders.deleteAll();
     simpleShaders.deleteAll();
+    quadShaders.deleteAll();
     glDeleteProgram(depthProgramID);
-    glDeleteProgram(quad_programID);
     glDeleteTextures(1, &Texture);
     glDeleteVertexArrays(1, &VertexArrayID);
 

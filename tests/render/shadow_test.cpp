@@ -325,7 +325,10 @@ TEST(Tutorial16Shadows, OnChangeDrawsTheMapOnlyWhenItChangesAndGivesTheSamePictu
     const std::string camera = " --camera " + kCamera + " --frames 12";
     // Each change alone (a later one would draw the map again and hide a missed earlier one).
     for (const char* flags : {" --set light=spot@6", " --set cull=back@4", " --set shadow-size=512@8",
-                              " --set variant=simple@5", " --set shadows=off@3 --set shadows=on@7", " --moving on"}) {
+                              " --set variant=simple@5", " --set shadows=off@3 --set shadows=on@7", " --moving on",
+                              // fitted boxes follow the camera: drawn again when it moves
+                              " --cascades 3 --set camera=0,0,5,180,0@6", " --light-frustum fit --set camera=2,3,6,170,-10@4",
+                              " --set scene=field@5", " --set cascades=2@7"}) {
         LessonRun every = renderLesson(kLesson, "egl", camera + flags + " --shadow-update every-frame");
         LessonRun onChange = renderLesson(kLesson, "egl", camera + flags);
         ASSERT_EQ(every.exitCode, 0) << every.output;
@@ -339,7 +342,12 @@ TEST(Tutorial16Shadows, OnChangeDrawsTheMapOnlyWhenItChangesAndGivesTheSamePictu
     LessonRun relit = runCommand(bench + " --set light=spot@100");
     LessonRun moving = runCommand(bench + " --moving on");
     LessonRun every = runCommand(bench + " --shadow-update every-frame");
-    for (const LessonRun* r : {&still, &relit, &moving, &every}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    LessonRun cascadesStill = runCommand(bench + " --cascades 4");
+    LessonRun cascadesMoved = runCommand(bench + " --cascades 4 --set camera=1,1,5,180,0@100");
+    for (const LessonRun* r : {&still, &relit, &moving, &every, &cascadesStill, &cascadesMoved})
+        ASSERT_EQ(r->exitCode, 0) << r->output;
+    EXPECT_EQ(framesOfPass(cascadesStill.output, "shadow"), 1) << "a camera that stands still: " << cascadesStill.output;
+    EXPECT_EQ(framesOfPass(cascadesMoved.output, "shadow"), 2) << cascadesMoved.output;
     EXPECT_EQ(framesOfPass(still.output, "shadow"), 1) << still.output;
     EXPECT_EQ(framesOfPass(relit.output, "shadow"), 2) << relit.output;
     EXPECT_EQ(framesOfPass(moving.output, "shadow"), 330) << moving.output;

@@ -126,6 +126,7 @@ const std::vector<Asset>& assets() {
         {"cube.mtl", text(cubeMaterialFile, "MTL, material Material_ray.png")},
         {"suzanne.obj", obj(makeSuzanne)},
         {"room_thickwalls.obj", obj(makeRoomThickwalls)},
+        {"shadow_field.obj", obj(makeShadowField)},
         {"room.obj", obj(makeLightmapRoom)},
         {"cylinder.obj", obj(makeCylinder)},
         {"cylinder.mtl", text(cylinderMaterialFile, "MTL, material Bricks")},

@@ -14,9 +14,9 @@ constexpr float kFur[4] = {0.0100f, 0.5100f, 0.0550f, 0.5550f};    // the back o
 
 }  // namespace
 
-Mesh makeRoomThickwalls() {
+Mesh makeBoxesMesh(const RoomBox* boxes, size_t count, const char* object) {
     Mesh m;
-    m.object = "RoomThickwalls";
+    m.object = object;
     m.smooth = false;
     // Normals 0..5: +x, -x, +y, -y, +z, -z. UVs: 4 corners per patch, in RoomSurface's order.
     for (int k = 0; k < 3; ++k)
@@ -32,7 +32,8 @@ Mesh makeRoomThickwalls() {
     // Each face's texture axes: u across and v up on the walls' sides, u along x and v along z
     // on tops and bottoms.
     const int uAxis[3] = {2, 0, 0}, vAxis[3] = {1, 2, 1};
-    for (const RoomBox& box : kRoomBoxes) {
+    for (size_t b = 0; b < count; ++b) {
+        const RoomBox& box = boxes[b];
         const uint32_t base = uint32_t(m.positions.size());
         for (int c = 0; c < 8; ++c)  // corner c has max x if bit 0, max y if bit 1, max z if bit 2
             m.positions.push_back({(c & 1 ? box.max : box.min)[0], (c & 2 ? box.max : box.min)[1],
@@ -59,5 +60,9 @@ Mesh makeRoomThickwalls() {
     }
     return m;
 }
+
+Mesh makeRoomThickwalls() { return makeBoxesMesh(kRoomBoxes.data(), kRoomBoxes.size(), "RoomThickwalls"); }
+
+Mesh makeShadowField() { return makeBoxesMesh(kFieldBoxes.data(), kFieldBoxes.size(), "ShadowField"); }
 
 }  // namespace assetgen
