@@ -163,6 +163,7 @@ class Sweep:
         self.r = Runner(self.out)
         self.imgdiff = os.path.join(self.build, "tools", "imgdiff")
         self.rows = []
+        self.truth_rows = []
         self.renderer = ""
         self.w, self.h = (int(v) for v in args.size.split("x"))
 
@@ -222,6 +223,45 @@ class Sweep:
             ref_png = ref_png or png
             self.record("shadow-size x filter", L, f"{s} {fl}", "4096 poisson16", png, ref_png, b,
                         progress=f"lesson16 shadow-size {s} filter {fl}")
+
+    def truth(self):
+        """Lesson 16's techniques on the field, against ray-traced shadows (tools/shadowtruth)."""
+        L, cam = "tutorial16_shadowmaps", "20,15,20,200,-20"
+        f, w = self.a.frames, self.a.warmup
+        obj = os.path.join(self.build, L, "shadow_field.obj")
+        truth = os.path.join(self.build, "tools", "shadowtruth")
+        # Filtered shadows are soft; against a hard truth they are compared outside the penumbra
+        # band of a light 1 degree in radius: the angle the text's own Poisson kernel (radius
+        # 1/700 of its 20 m box, 2.9 cm) spans at 1.7 m from its caster, half a pillar's height in
+        # the room the kernel was tuned for. Inside the band, soft is neither right nor wrong.
+        settings = [("fixed", 1024, "hard", []), ("fixed", 2048, "hard", []), ("fixed", 4096, "hard", []),
+                    ("fixed", 1024, "poisson4", []), ("fixed", 4096, "poisson4", []),
+                    ("fit", 1024, "hard", ["--light-frustum", "fit"]), ("fit", 4096, "hard", ["--light-frustum", "fit"]),
+                    ("cascades 2", 1024, "hard", ["--cascades", "2"]), ("cascades 3", 1024, "hard", ["--cascades", "3"]),
+                    ("cascades 4", 1024, "hard", ["--cascades", "4"]), ("cascades 4", 2048, "hard", ["--cascades", "4"]),
+                    ("cascades 4", 1024, "poisson4", ["--cascades", "4"])]
+        for technique, size, fl, extra in settings:
+            flags = ["--scene", "field", "--camera", cam, "--shadow-size", str(size), "--filter", fl] + extra
+            tag = f"{technique.replace(' ', '')}-{size}-{fl}"
+            png, vis = (os.path.join(self.img, f"l16-truth-{tag}{k}.png") for k in ("", "-visibility"))
+            # The map drawn every frame: what a camera or a caster that moves costs.
+            b = self.render(L, flags + ["--shadow-update", "every-frame"], png, f, w)
+            self.render(L, flags + ["--show-visibility"], vis, 3, 0, bench=False)
+            penumbra = "0" if fl == "hard" else "1"
+            out = self.r.run([truth, "--obj", obj, "--far", "1000", "--camera", cam, "--visibility", vis,
+                              "--penumbra", penumbra, "--mask", vis.replace("-visibility", "-mask")]).stdout
+            m = re.search(r"mismatch ([\d.]+) \((\d+) of (\d+) lit-facing pixels; the truth shadows (\d+)", out)
+            if not m:
+                sys.exit(f"sweep: FAILED: cannot read shadowtruth's output: {out}")
+            row = {"technique": technique, "shadow_size": size, "filter": fl, "penumbra_deg": penumbra,
+                   "time_ms": b["frame_ms"]["median"],
+                   "shadow_ms": b["passes"].get("shadow", {}).get("gpu_ms", 0.0),
+                   "mismatch_pct": 100.0 * float(m.group(1)), "disagreeing": int(m.group(2)),
+                   "counted": int(m.group(3)), "truth_shadowed": int(m.group(4))}
+            self.truth_rows.append(row)
+            print(f"sweep: lesson16 field {technique} {size} {fl}: {row['time_ms']:.1f} ms, "
+                  f"{row['mismatch_pct']:.3f}% of lit-facing pixels disagree with the truth "
+                  f"({row['disagreeing']} of {row['counted']}; truth shadows {row['truth_shadowed']})", flush=True)
 
     def msaa(self):
         cases = [("tutorial04_colored_cube", "lesson04", [], self.a.cheap_frames, self.a.cheap_warmup),
@@ -405,6 +445,47 @@ def plot(rows, path, meta):
     fig.savefig(path, dpi=90)
 
 
+TRUTH_COLUMNS = ["technique", "shadow_size", "filter", "penumbra_deg", "time_ms", "shadow_ms", "mismatch_pct",
+                 "disagreeing", "counted", "truth_shadowed"]
+
+
+def write_truth(rows, out, meta):
+    """truth.csv, truth.md and truth.png: lesson 16's truth mismatch against frame time."""
+    with open(os.path.join(out, "truth.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=TRUTH_COLUMNS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.4f}" if isinstance(v, float) else v) for k, v in r.items()})
+    md = [f"Measured {meta}. Lesson 16 on `--scene field` from `--camera 20,15,20,200,-20`, the map drawn every "
+          "frame. Mismatch: the lit-facing pixels whose shadow state disagrees with the ray-traced truth "
+          "(filtered settings: outside a 1° penumbra band).", "",
+          "| technique | map | filter | frame (ms) | shadow pass (ms) | mismatch | pixels wrong / compared |",
+          "|---|---:|---|---:|---:|---:|---:|"]
+    for r in rows:
+        md.append(f"| {r['technique']} | {r['shadow_size']} | {r['filter']} | {fmt_ms(r['time_ms'])} | "
+                  f"{fmt_ms(r['shadow_ms'])} | {r['mismatch_pct']:.3f}% | {r['disagreeing']} / {r['counted']} |")
+    with open(os.path.join(out, "truth.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    for technique in dict.fromkeys(r["technique"] for r in rows):
+        pts = [r for r in rows if r["technique"] == technique]
+        ax.plot([r["time_ms"] for r in pts], [r["mismatch_pct"] for r in pts], "o", label=technique)
+        for r in pts:
+            ax.annotate(f"{r['shadow_size']} {r['filter']}", (r["time_ms"], r["mismatch_pct"]),
+                        textcoords="offset points", xytext=(4, 3), fontsize=7)
+    ax.set_yscale("log")
+    ax.set_xlabel("median frame time (ms), map drawn every frame")
+    ax.set_ylabel("lit-facing pixels disagreeing with ray-traced shadows (%, log)")
+    ax.set_title(f"lesson 16 on the field: truth mismatch against time — {meta}", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "truth.png"), dpi=90)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default="build")
@@ -421,7 +502,7 @@ def main():
     ap.add_argument("--lightmap-size", type=int, default=1024)
     ap.add_argument("--lightmap-samples", type=lambda s: [int(v) for v in s.split(",")],
                     default=[4, 8, 16, 32, 64, 128, 256])
-    ap.add_argument("--only", default="shadow,msaa,texfilter,particles,lightmap",
+    ap.add_argument("--only", default="shadow,truth,msaa,texfilter,particles,lightmap",
                     help="comma-separated knobs to sweep")
     a = ap.parse_args()
 
@@ -432,18 +513,21 @@ def main():
         sys.exit(f"sweep: --size expects WxH, got {a.size!r}")
     knobs = a.only.split(",")
     for knob in knobs:
-        if knob not in ("shadow", "msaa", "texfilter", "particles", "lightmap"):
-            sys.exit(f"sweep: unknown knob {knob!r} (shadow, msaa, texfilter, particles, lightmap)")
+        if knob not in ("shadow", "truth", "msaa", "texfilter", "particles", "lightmap"):
+            sys.exit(f"sweep: unknown knob {knob!r} (shadow, truth, msaa, texfilter, particles, lightmap)")
     os.makedirs(a.out, exist_ok=True)
     t0 = time.monotonic()
     s = Sweep(a)
     for knob in knobs:
         getattr(s, knob)()
     meta = f"{s.renderer or 'unknown renderer'}, {os.cpu_count()} cores, {a.size}, {time.strftime('%Y-%m-%d')}"
-    write_csv(s.rows, os.path.join(a.out, "sweep.csv"))
-    write_md(s.rows, os.path.join(a.out, "sweep.md"), meta)
-    plot(s.rows, os.path.join(a.out, "sweep.png"), meta)
-    print(f"sweep: wrote {a.out}/sweep.csv, sweep.md, sweep.png ({len(s.rows)} settings, "
+    if s.rows:
+        write_csv(s.rows, os.path.join(a.out, "sweep.csv"))
+        write_md(s.rows, os.path.join(a.out, "sweep.md"), meta)
+        plot(s.rows, os.path.join(a.out, "sweep.png"), meta)
+    if s.truth_rows:
+        write_truth(s.truth_rows, a.out, meta)
+    print(f"sweep: wrote {a.out}/sweep.* and truth.* ({len(s.rows) + len(s.truth_rows)} settings, "
           f"{time.monotonic() - t0:.0f} s); commands in {a.out}/commands.txt")
 
 
