@@ -3,7 +3,8 @@
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM unit_sources ${CMAKE_CURRENT_SOURCE_DIR}/app_test.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/text2D_app_test.cpp)
-add_executable(unit_tests ${unit_sources})
+# cascades_test: lesson 16's fitted light boxes, compiled in from the lesson's folder.
+add_executable(unit_tests ${unit_sources} ${CMAKE_SOURCE_DIR}/tutorial16_shadowmaps/cascades.cpp)
 target_link_libraries(unit_tests PRIVATE ogl_common GTest::gtest_main)
 find_package(tinyobjloader REQUIRED)
 target_link_libraries(unit_tests PRIVATE tinyobjloader::tinyobjloader)
