@@ -56,18 +56,44 @@ std::vector<float> practicalSplits(int n, float near, float far, float lambda) {
     return splits;
 }
 
-LightBox fitLightBox(const glm::mat4& cameraView, float fovYRadians, float aspect, float sliceNear, float sliceFar,
-                     const Bounds& scene, glm::vec3 lightInvDir, int mapSize) {
-    // The slice's 8 corners in world space.
+// The 8 corners of the view's slice [sliceNear, sliceFar], in world space.
+static void sliceCorners(const glm::mat4& cameraView, float fovYRadians, float aspect, float sliceNear,
+                         float sliceFar, glm::vec3 corners[8]) {
     glm::mat4 toWorld = glm::inverse(cameraView);
-    glm::vec3 corners[8], centre(0.0f);
     const float t = std::tan(fovYRadians / 2);
     for (int c = 0; c < 8; ++c) {
         float d = c & 4 ? sliceFar : sliceNear;
         glm::vec3 view((c & 1 ? 1.0f : -1.0f) * d * t * aspect, (c & 2 ? 1.0f : -1.0f) * d * t, -d);
         corners[c] = glm::vec3(toWorld * glm::vec4(view, 1.0f));
-        centre += corners[c] / 8.0f;
     }
+}
+
+LightBox fitTightLightBox(const glm::mat4& cameraView, float fovYRadians, float aspect, float sliceNear,
+                          float sliceFar, const Bounds& scene, glm::vec3 lightInvDir) {
+    glm::vec3 corners[8];
+    sliceCorners(cameraView, fovYRadians, aspect, sliceNear, sliceFar, corners);
+    glm::mat4 view = lightView(lightInvDir);
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const glm::vec3& c : corners) {
+        glm::vec3 p = glm::vec3(view * glm::vec4(c, 1.0f));
+        lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
+    // The receivers are both in the slice and in the scene: the light-space bounds of that
+    // intersection lie inside both bounds (the text's bounding-box shortcut for the convex hulls).
+    glm::vec3 sceneLo, sceneHi;
+    lightSpaceBounds(scene, view, sceneLo, sceneHi);
+    lo = glm::max(lo, sceneLo), hi = glm::min(hi, sceneHi);
+    if (lo.x >= hi.x || lo.y >= hi.y) lo = sceneLo, hi = sceneHi;  // the view misses the scene
+    LightBox b = box(view, lo.x, hi.x, lo.y, hi.y, sceneLo.z, sceneHi.z);
+    b.splitFar = sliceFar;
+    return b;
+}
+
+LightBox fitLightBox(const glm::mat4& cameraView, float fovYRadians, float aspect, float sliceNear, float sliceFar,
+                     const Bounds& scene, glm::vec3 lightInvDir, int mapSize) {
+    glm::vec3 corners[8], centre(0.0f);
+    sliceCorners(cameraView, fovYRadians, aspect, sliceNear, sliceFar, corners);
+    for (const glm::vec3& c : corners) centre += c / 8.0f;
     // The centroid lies on the view axis and the corners sit symmetrically around it, so the
     // radius does not change as the camera turns; rounded up to the centimetre against the float
     // noise of the rotation.
@@ -141,7 +167,9 @@ void CascadedShadowMap::fit(const glm::mat4& cameraView, float fovYRadians, floa
     float sliceNear = zNear;
     for (int i = 0; i < count; ++i) {
         boxes[size_t(i)] =
-            fitLightBox(cameraView, fovYRadians, aspect, sliceNear, splits[size_t(i)], scene, lightInvDir, size);
+            count == 1 ? fitTightLightBox(cameraView, fovYRadians, aspect, sliceNear, splits[0], scene, lightInvDir)
+                       : fitLightBox(cameraView, fovYRadians, aspect, sliceNear, splits[size_t(i)], scene,
+                                     lightInvDir, size);
         sliceNear = splits[size_t(i)];
     }
 }

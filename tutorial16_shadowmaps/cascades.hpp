@@ -38,6 +38,13 @@ std::vector<float> practicalSplits(int n, float near, float far, float lambda);
 LightBox fitLightBox(const glm::mat4& cameraView, float fovYRadians, float aspect, float sliceNear, float sliceFar,
                      const Bounds& scene, glm::vec3 lightInvDir, int mapSize);
 
+// The text's automatic frustum for one box: around the light-space bounds of what may receive a
+// shadow (the view's slice [sliceNear, sliceFar], within the scene's bounds), and in depth the
+// casters between them and the light. Tighter than fitLightBox's sphere, but its size changes as
+// the camera turns, so its texels do (no snapping can hold still a grid whose step changes).
+LightBox fitTightLightBox(const glm::mat4& cameraView, float fovYRadians, float aspect, float sliceNear,
+                          float sliceFar, const Bounds& scene, glm::vec3 lightInvDir);
+
 // Up to 4 maps in the layers of one depth texture array (a sampler2DArrayShadow in the shader),
 // drawn one layer at a time through one framebuffer.
 struct CascadedShadowMap {
@@ -52,6 +59,7 @@ struct CascadedShadowMap {
     // Points the framebuffer at cascade i's layer, with the viewport on all of it.
     void bindLayer(int i) const;
     // Fits every cascade to the camera: splits of [0.1, farthest scene point seen, at most zFar].
+    // One map takes the text's tight box; cascades take stable ones.
     void fit(const glm::mat4& cameraView, float fovYRadians, float aspect, float zFar, const Bounds& scene,
              glm::vec3 lightInvDir);
 };

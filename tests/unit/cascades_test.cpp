@@ -92,3 +92,25 @@ TEST(Cascades, TheFixedBoxAroundTheFieldHoldsAllOfIt) {
     }
     EXPECT_GT(b.depthRange, 900.0f);  // a kilometre of depth: why the bias is scaled by 30 m / range
 }
+
+TEST(Cascades, TheTextsTightBoxHoldsTheReceiversAndIsNoLargerThanTheSpheres) {
+    glm::mat4 view = camera({-2, 8, 8}, 180, -30);  // looking down at a patch of the field
+    LightBox tight = fitTightLightBox(view, kFov, kAspect, 0.1f, 40.0f, kField, kLight);
+    LightBox sphere = fitLightBox(view, kFov, kAspect, 0.1f, 40.0f, kField, kLight, 1024);
+    glm::mat4 toWorld = glm::inverse(view);
+    for (float d : {0.1f, 40.0f})
+        for (float sx : {-1.0f, 1.0f})
+            for (float sy : {-1.0f, 1.0f}) {
+                float h = d * std::tan(kFov / 2);
+                glm::vec4 c = tight.viewProjection * (toWorld * glm::vec4(sx * h * kAspect, sy * h, -d, 1));
+                EXPECT_LE(std::abs(c.x), 1.0f + 1e-5f);
+                EXPECT_LE(std::abs(c.y), 1.0f + 1e-5f);
+            }
+    // A box's cross-section, from its clip-space corners taken back to world space.
+    auto area = [](const LightBox& b) {
+        glm::mat4 inv = glm::inverse(b.viewProjection);
+        glm::vec3 o(inv * glm::vec4(-1, -1, 0, 1)), x(inv * glm::vec4(1, -1, 0, 1)), y(inv * glm::vec4(-1, 1, 0, 1));
+        return glm::length(x - o) * glm::length(y - o);
+    };
+    EXPECT_LT(area(tight), area(sphere));
+}
