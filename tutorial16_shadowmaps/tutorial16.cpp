@@ -5,7 +5,8 @@
 // Going further: the map is drawn only when what it holds changes (--shadow-update), and
 // --moving on adds a caster that moves (moving_box.cpp), so that it changes every frame;
 // --scene field is 1 km wide, too wide for one fixed box of light, and --light-frustum fit and
-// --cascades fit boxes to what the camera sees (cascades.cpp).
+// --cascades fit boxes to what the camera sees (cascades.cpp); --filter esm filters the map
+// before it is read (esm.cpp).
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -24,9 +25,10 @@ using namespace glm;
 #include "common/texture.hpp"
 #include "common/vboindexer.hpp"
 #include "cascades.hpp"
+#include "esm.hpp"
 #include "moving_box.hpp"
 
-static const std::vector<std::string> kFilters = {"hard", "pcf", "poisson4", "poisson16", "stratified"};
+static const std::vector<std::string> kFilters = {"hard", "pcf", "poisson4", "poisson16", "stratified", "esm"};
 
 // The shadow map: a framebuffer with only a depth texture, of --shadow-size. Made when the
 // scene needs shadows, made again when the size changes; none of it with --shadows off.
@@ -119,8 +121,12 @@ int main(int argc, char** argv) {
                                     {"front", "back"}),
                   ogl::Knob::choice("filter", "poisson4",
                                     "hard: one comparison; pcf: 2x2 hardware PCF; poisson4/poisson16: that many PCF "
-                                    "samples on a Poisson disk; stratified: 4 of the 16 picked per world position",
+                                    "samples on a Poisson disk; stratified: 4 of the 16 picked per world position; "
+                                    "esm: an exponential shadow map, prefiltered by a 5x5 blur",
                                     kFilters),
+                  ogl::Knob::number("esm-exponent", 80, "--filter esm's c: larger is sharper and bleeds less light "
+                                                        "near contacts (at most 88: exp(88 d) must fit a float)",
+                                    5, 88),
                   ogl::Knob::choice("light", "directional",
                                     "directional (an orthographic box) or spot (a 45 degree frustum from 5,20,20)",
                                     {"directional", "spot"}),
@@ -170,6 +176,7 @@ int main(int argc, char** argv) {
     ogl::ShaderVariants simpleShaders("ShadowMapping_SimpleVersion.vertexshader",
                                       "ShadowMapping_SimpleVersion.fragmentshader");
     ogl::ShaderVariants quadShaders("Passthrough.vertexshader", "SimpleTexture.fragmentshader");
+    ogl::ShaderVariants esmFilters("Passthrough.vertexshader", "ESMFilter.fragmentshader");
     GLuint depthProgramID = LoadShaders("DepthRTT.vertexshader", "DepthRTT.fragmentshader");
     if (!depthProgramID) return app.fail("cannot build the shader programs");
     GLuint depthMatrixID = glGetUniformLocation(depthProgramID, "depthMVP");
@@ -200,6 +207,7 @@ int main(int argc, char** argv) {
     // box holds the whole room; the spot light's frustum is the text's "going further".
     glm::vec3 lightInvDir = glm::vec3(0.5f, 2, 2);  // towards the light
     glm::vec3 lightPos(5, 20, 20);
+    const float spotNear = 2.0f, spotFar = 50.0f;  // the spot light's frustum
     // Clip space [-1,1] to texture space [0,1]: halve, then add 0.5. GLM's constructor takes
     // columns, so the last four numbers are the translation column (the text's "last row").
     glm::mat4 biasMatrix(0.5, 0.0, 0.0, 0.0,
@@ -220,6 +228,7 @@ int main(int argc, char** argv) {
 
     ShadowMap shadowMap;
     CascadedShadowMap cascadedMap;
+    ExponentialShadowMap esm;
     MovingBox box;
     GLuint programID = 0, MatrixID = 0, ViewMatrixID = 0, ModelMatrixID = 0, DepthBiasID = 0;
     float biasScale = 1.0f;  // 30 m / the fixed box's depth range (the text's box: 1)
@@ -236,6 +245,7 @@ int main(int argc, char** argv) {
         // Fitted boxes (one, or a cascade of them) for the directional light in the full variant;
         // the spot light keeps its frustum and the simple variant the text's box.
         const bool fitted = !simple && !spot && (app.knob("light-frustum") == "fit" || cascades > 1);
+        const bool exponential = shadows && !simple && filter == "esm";
         if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
         if (moving && !box.made()) box.make();
         glm::mat4 boxModelMatrix = MovingBox::modelMatrix(app.time());
@@ -260,11 +270,19 @@ int main(int argc, char** argv) {
                 break;
             }
         }
+        if (newMap || app.changed("filter")) {  // the exponential maps, a layer per depth map
+            esm.destroy();
+            std::string error = exponential ? esm.make(fitted ? cascades : 1, shadowSize) : "";
+            if (!error.empty()) {
+                app.fail(error);
+                break;
+            }
+        }
         if (app.changed({"light", "scene"})) {  // GLM now takes radians where the text's took degrees
             glm::mat4 depthProjectionMatrix = glm::ortho<float>(-10, 10, -10, 10, -10, 20);
             glm::mat4 depthViewMatrix = glm::lookAt(lightInvDir, glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
             if (spot) {
-                depthProjectionMatrix = glm::perspective<float>(glm::radians(45.0f), 1.0f, 2.0f, 50.0f);
+                depthProjectionMatrix = glm::perspective<float>(glm::radians(45.0f), 1.0f, spotNear, spotFar);
                 depthViewMatrix = glm::lookAt(lightPos, lightPos - lightInvDir, glm::vec3(0, 1, 0));
             }
             glm::mat4 depthModelMatrix = glm::mat4(1.0);
@@ -319,6 +337,7 @@ int main(int argc, char** argv) {
             glUniform1i(glGetUniformLocation(programID, "myTextureSampler"), 0);
             glUniform1i(glGetUniformLocation(programID, "shadowMap"), 1);
             glUniform1i(glGetUniformLocation(programID, "shadowMaps"), 1);  // the cascades' array, there too
+            glUniform1i(glGetUniformLocation(programID, "esmMaps"), 2);
         }
 
         // The map holds the casters as the light sees them: the text draws it every frame, but the
@@ -327,7 +346,8 @@ int main(int argc, char** argv) {
         // map is still right. (The camera does not matter to a fixed light box; fitted boxes
         // follow it.)
         const bool redrawMap = app.knob("shadow-update") == "every-frame" || moving || newMap ||
-                               app.changed({"cull", "moving", "scene"}) || (fitted && cameraMoved);
+                               app.changed({"cull", "moving", "scene"}) || (fitted && cameraMoved) ||
+                               (exponential && app.changed({"filter", "esm-exponent"}));
         if (shadows && redrawMap) {
             auto pass = app.pass("shadow");
             // --cull front: only the faces turned away from the light go into the map, a thick
@@ -369,6 +389,19 @@ int main(int argc, char** argv) {
             }
             glDisableVertexAttribArray(0);
         }
+        if (shadows && redrawMap && exponential) {
+            auto pass = app.pass("esm_filter");
+            const float exponent = float(app.knobNumber("esm-exponent"));
+            GLuint depth = fitted ? cascadedMap.depthTextures : shadowMap.depthTexture;
+            bool filtered = true;
+            for (int i = 0; i < esm.layers && filtered; ++i)
+                filtered = esm.filter(esmFilters, quad_vertexbuffer, depth, fitted, i, exponent, spot ? spotNear : 0.0f,
+                                      spot ? spotFar : 0.0f);
+            if (!filtered) {
+                app.fail("cannot build the shader program");
+                break;
+            }
+        }
         {
             auto pass = app.pass("scene");
             // Render to the screen: where the text binds framebuffer 0, with its viewport back.
@@ -408,6 +441,12 @@ int main(int argc, char** argv) {
             else
                 glBindTexture(GL_TEXTURE_2D, shadowMap.depthTexture);
             glBindSampler(1, simple ? plainSampler : shadowSampler);
+            if (exponential) {
+                glActiveTexture(GL_TEXTURE2);
+                glBindTexture(GL_TEXTURE_2D_ARRAY, esm.textures);
+                glUniform1f(glGetUniformLocation(programID, "EsmExponent"), float(app.knobNumber("esm-exponent")));
+                glUniform2f(glGetUniformLocation(programID, "LightNearFar"), spotNear, spotFar);
+            }
 
             glEnableVertexAttribArray(0);
             glBindBuffer(GL_ARRAY_BUFFER, room.vertexbuffer);
@@ -467,6 +506,7 @@ int main(int argc, char** argv) {
 
     deleteShadowMap(shadowMap);
     cascadedMap.destroy();
+    esm.destroy();
     box.destroy();
     glDeleteSamplers(1, &shadowSampler);
     glDeleteSamplers(1, &plainSampler);
@@ -478,6 +518,7 @@ int main(int argc, char** argv) {
     fullShaders.deleteAll();
     simpleShaders.deleteAll();
     quadShaders.deleteAll();
+    esmFilters.deleteAll();
     glDeleteProgram(depthProgramID);
     glDeleteTextures(1, &Texture);
     glDeleteVertexArrays(1, &VertexArrayID);

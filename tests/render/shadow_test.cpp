@@ -163,7 +163,7 @@ TEST_P(ShadowFilter, PillarsShadowIsDarkerThanOpenFloorByTheShadersDarkness) {
 
 INSTANTIATE_TEST_SUITE_P(Tutorial16, ShadowFilter,
                          ::testing::Combine(::testing::Values(false, true),
-                                            ::testing::Values("hard", "pcf", "poisson4", "poisson16", "stratified")),
+                                            ::testing::Values("hard", "pcf", "poisson4", "poisson16", "stratified", "esm")),
                          [](const auto& info) {
                              return std::string(std::get<0>(info.param) ? "Spot" : "Directional") + "_" +
                                     std::get<1>(info.param);
@@ -328,7 +328,9 @@ TEST(Tutorial16Shadows, OnChangeDrawsTheMapOnlyWhenItChangesAndGivesTheSamePictu
                               " --set variant=simple@5", " --set shadows=off@3 --set shadows=on@7", " --moving on",
                               // fitted boxes follow the camera: drawn again when it moves
                               " --cascades 3 --set camera=0,0,5,180,0@6", " --light-frustum fit --set camera=2,3,6,170,-10@4",
-                              " --set scene=field@5", " --set cascades=2@7"}) {
+                              " --set scene=field@5", " --set cascades=2@7",
+                              // the exponential map is filtered again with the map, or with its exponent
+                              " --filter esm --set esm-exponent=30@6", " --set filter=esm@5"}) {
         LessonRun every = renderLesson(kLesson, "egl", camera + flags + " --shadow-update every-frame");
         LessonRun onChange = renderLesson(kLesson, "egl", camera + flags);
         ASSERT_EQ(every.exitCode, 0) << every.output;
@@ -370,4 +372,30 @@ TEST(Tutorial16Shadows, TheMovingBoxCastsAShadowThatMoves) {
     };
     EXPECT_GT(darker(box20.image), 200) << "the box and its shadow darken the floor";
     EXPECT_GT(ogl::compareImages(box20.image, box40.image, 8).failing, 200u) << "and they move";
+}
+
+// --filter esm from first principles: its test is no longer binary. Behind a pillar's foot the
+// floor lies only a little deeper than the pillar's back face, exp(c*(d - z)) is not yet small
+// and light bleeds in; farther along the shadow it is dark. Hard shadows are equally dark at both
+// points; a smaller exponent bleeds more. Read through --show-visibility (visibility as grey).
+TEST(Tutorial16Shadows, ExponentialShadowsBleedLightNearTheOccludersFootOnly) {
+    Camera cam;
+    const assetgen::RoomBox& pillar = assetgen::kRoomBoxes[3];
+    glm::vec3 foot((pillar.min[0] + pillar.max[0]) / 2, kFloorY, (pillar.min[2] + pillar.max[2]) / 2);
+    glm::vec3 along = glm::normalize(glm::vec3(-kLightInvDir.x, 0, -kLightInvDir.z));  // away from the light
+    glm::vec3 near = foot + along * 0.7f, far = foot + along * 2.6f;
+    ASSERT_TRUE(uniformly(near, false, true, 0.1f, cam)) << "in shadow, in view";
+    ASSERT_TRUE(uniformly(far, false, true, 0.1f, cam)) << "in shadow, in view";
+    auto visibility = [&](const std::string& flags, glm::vec3 p) {
+        LessonRun run = render("--show-visibility " + flags);
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        return run.image.width ? lumaAround(run.image, cam.toPixel(p)) / 255.0 : -1.0;
+    };
+    EXPECT_NEAR(visibility("--filter hard", near), 0.2, 0.01);
+    EXPECT_NEAR(visibility("--filter hard", far), 0.2, 0.01);
+    double esmNear = visibility("--filter esm", near), esmFar = visibility("--filter esm", far);
+    double bleedNear = visibility("--filter esm --esm-exponent 20", near);
+    EXPECT_GT(esmNear, esmFar + 0.05) << "light bleeds in near the foot";
+    EXPECT_LT(esmFar, 0.3) << "and not far from it";
+    EXPECT_GT(bleedNear, esmNear + 0.05) << "more with a smaller exponent";
 }
