@@ -6,7 +6,7 @@
 // --moving on adds a caster that moves (moving_box.cpp), so that it changes every frame;
 // --scene field is 1 km wide, too wide for one fixed box of light, and --light-frustum fit and
 // --cascades fit boxes to what the camera sees (cascades.cpp); --filter esm filters the map
-// before it is read (esm.cpp).
+// before it is read (esm.cpp); --light point shadows in every direction (point_light.cpp).
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -27,6 +27,7 @@ using namespace glm;
 #include "cascades.hpp"
 #include "esm.hpp"
 #include "moving_box.hpp"
+#include "point_light.hpp"
 
 static const std::vector<std::string> kFilters = {"hard", "pcf", "poisson4", "poisson16", "stratified", "esm"};
 
@@ -122,14 +123,17 @@ int main(int argc, char** argv) {
                   ogl::Knob::choice("filter", "poisson4",
                                     "hard: one comparison; pcf: 2x2 hardware PCF; poisson4/poisson16: that many PCF "
                                     "samples on a Poisson disk; stratified: 4 of the 16 picked per world position; "
-                                    "esm: an exponential shadow map, prefiltered by a 5x5 blur",
+                                    "esm: an exponential shadow map, prefiltered by a 5x5 blur (the point light "
+                                    "takes pcf instead)",
                                     kFilters),
                   ogl::Knob::number("esm-exponent", 80, "--filter esm's c: larger is sharper and bleeds less light "
                                                         "near contacts (at most 88: exp(88 d) must fit a float)",
                                     5, 88),
                   ogl::Knob::choice("light", "directional",
-                                    "directional (an orthographic box) or spot (a 45 degree frustum from 5,20,20)",
-                                    {"directional", "spot"}),
+                                    "directional (an orthographic box), spot (a 45 degree frustum from 5,20,20) or "
+                                    "point (a lamp at --lamp-pos, a depth cube map of six faces; full variant)",
+                                    {"directional", "spot", "point"}),
+                  ogl::Knob::vec3("lamp-pos", "0,0,-2", "where --light point's lamp is"),
                   ogl::Knob::flag("early-bail", "poisson16 and stratified: 4 samples, and 16 only where those 4 "
                                                 "disagree (a shadow edge); no effect on the other filters"),
                   ogl::Knob::choice("shadows", "on", "off: no depth pass at all, everything lit", {"on", "off"}),
@@ -177,9 +181,7 @@ int main(int argc, char** argv) {
                                       "ShadowMapping_SimpleVersion.fragmentshader");
     ogl::ShaderVariants quadShaders("Passthrough.vertexshader", "SimpleTexture.fragmentshader");
     ogl::ShaderVariants esmFilters("Passthrough.vertexshader", "ESMFilter.fragmentshader");
-    GLuint depthProgramID = LoadShaders("DepthRTT.vertexshader", "DepthRTT.fragmentshader");
-    if (!depthProgramID) return app.fail("cannot build the shader programs");
-    GLuint depthMatrixID = glGetUniformLocation(depthProgramID, "depthMVP");
+    ogl::ShaderVariants depthShaders("DepthRTT.vertexshader", "DepthRTT.fragmentshader");
 
     GLuint Texture = loadDDS("uvmap.DDS");
     if (!Texture) return app.fail("cannot load the texture");
@@ -226,7 +228,12 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_quad_vertex_buffer_data), g_quad_vertex_buffer_data, GL_STATIC_DRAW);
 
+    // A point light's cube map is read across its faces' seams (GL 3.2 core; no other texture
+    // of this lesson is a cube map).
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+
     ShadowMap shadowMap;
+    PointShadowMap pointMap;
     CascadedShadowMap cascadedMap;
     ExponentialShadowMap esm;
     MovingBox box;
@@ -237,6 +244,8 @@ int main(int argc, char** argv) {
         const bool simple = app.knob("variant") == "simple";
         const bool shadows = app.knob("shadows") == "on";
         const bool spot = app.knob("light") == "spot";
+        const bool point = !simple && app.knob("light") == "point";  // the simple variant keeps the box
+        const glm::vec3 lamp = app.knobVec3("lamp-pos");
         const std::string filter = app.knob("filter");
         const int shadowSize = int(app.knobNumber("shadow-size"));
         const bool moving = app.knob("moving") == "on";
@@ -244,8 +253,9 @@ int main(int argc, char** argv) {
         const int cascades = int(app.knobNumber("cascades"));
         // Fitted boxes (one, or a cascade of them) for the directional light in the full variant;
         // the spot light keeps its frustum and the simple variant the text's box.
-        const bool fitted = !simple && !spot && (app.knob("light-frustum") == "fit" || cascades > 1);
-        const bool exponential = shadows && !simple && filter == "esm";
+        const bool fitted = !simple && !spot && !point && (app.knob("light-frustum") == "fit" || cascades > 1);
+        const bool exponential = shadows && !simple && !point && filter == "esm";
+        const std::string lookup = point && filter == "esm" ? "pcf" : filter;
         if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
         if (moving && !box.made()) box.make();
         glm::mat4 boxModelMatrix = MovingBox::modelMatrix(app.time());
@@ -263,8 +273,12 @@ int main(int argc, char** argv) {
         if (newMap) {
             deleteShadowMap(shadowMap);
             cascadedMap.destroy();
+            pointMap.destroy();
             std::string error;
-            if (shadows) error = fitted ? cascadedMap.make(cascades, shadowSize) : makeShadowMap(shadowMap, shadowSize);
+            if (shadows && point)
+                error = pointMap.make(shadowSize);
+            else if (shadows)
+                error = fitted ? cascadedMap.make(cascades, shadowSize) : makeShadowMap(shadowMap, shadowSize);
             if (!error.empty()) {
                 app.fail(error);
                 break;
@@ -288,7 +302,7 @@ int main(int argc, char** argv) {
             glm::mat4 depthModelMatrix = glm::mat4(1.0);
             depthMVP = depthProjectionMatrix * depthViewMatrix * depthModelMatrix;
             biasScale = 1.0f;
-            if (field && !spot) {  // the text's box, grown to hold the whole field
+            if (field && !spot && !point) {  // the text's box, grown to hold the whole field
                 LightBox whole = boxAround(room.bounds, lightInvDir);
                 depthMVP = whole.viewProjection, biasScale = 30.0f / whole.depthRange;
             }
@@ -301,18 +315,19 @@ int main(int argc, char** argv) {
         glm::mat4 ViewMatrix = getViewMatrix();
         const bool cameraMoved = ViewMatrix != lastView || ProjectionMatrix != lastProjection;
         lastView = ViewMatrix, lastProjection = ProjectionMatrix;
-        if (app.changed("filter")) {
-            GLint filtering = filter == "hard" ? GL_NEAREST : GL_LINEAR;
+        if (app.changed({"filter", "light"})) {
+            GLint filtering = lookup == "hard" ? GL_NEAREST : GL_LINEAR;
             glSamplerParameteri(shadowSampler, GL_TEXTURE_MAG_FILTER, filtering);
             glSamplerParameteri(shadowSampler, GL_TEXTURE_MIN_FILTER, filtering);
         }
         if (app.changed({"variant", "shadows", "light", "filter", "bias", "early-bail", "light-frustum", "cascades",
-                         "show-cascades", "show-visibility"})) {
+                         "show-cascades", "show-visibility", "lamp-pos"})) {
             // The program for these settings (see ShadowMapping.fragmentshader), with its uniforms.
             const std::string bias = app.knob("bias");
             ogl::Defines defines = {{"SHADOWS", shadows}, {"SPOT_LIGHT", spot}};
             if (!simple) {
-                defines.push_back({"FILTER", int(std::find(kFilters.begin(), kFilters.end(), filter) - kFilters.begin())});
+                defines.push_back({"POINT_LIGHT", point});
+                defines.push_back({"FILTER", int(std::find(kFilters.begin(), kFilters.end(), lookup) - kFilters.begin())});
                 defines.push_back({"BIAS", bias == "slope" ? 2 : bias == "fixed" ? 1 : 0});
                 defines.push_back({"EARLY_BAIL", app.knobOn("early-bail")});
                 defines.push_back({"CASCADES", shadows && fitted ? cascades : 0});
@@ -331,13 +346,15 @@ int main(int argc, char** argv) {
             glUseProgram(programID);
             glUniform3f(glGetUniformLocation(programID, "LightInvDirection_worldspace"), lightInvDir.x, lightInvDir.y,
                         lightInvDir.z);
-            glUniform3f(glGetUniformLocation(programID, "LightPosition_worldspace"), lightPos.x, lightPos.y, lightPos.z);
+            glm::vec3 position = point ? lamp : lightPos;
+            glUniform3f(glGetUniformLocation(programID, "LightPosition_worldspace"), position.x, position.y, position.z);
             glUniform3f(glGetUniformLocation(programID, "LightColor"), 1, 1, 1);
             glUniform1f(glGetUniformLocation(programID, "LightPower"), 1.0f);  // upstream's, for a directional light
             glUniform1i(glGetUniformLocation(programID, "myTextureSampler"), 0);
             glUniform1i(glGetUniformLocation(programID, "shadowMap"), 1);
             glUniform1i(glGetUniformLocation(programID, "shadowMaps"), 1);  // the cascades' array, there too
             glUniform1i(glGetUniformLocation(programID, "esmMaps"), 2);
+            glUniform1i(glGetUniformLocation(programID, "shadowCube"), 1);
         }
 
         // The map holds the casters as the light sees them: the text draws it every frame, but the
@@ -347,6 +364,7 @@ int main(int argc, char** argv) {
         // follow it.)
         const bool redrawMap = app.knob("shadow-update") == "every-frame" || moving || newMap ||
                                app.changed({"cull", "moving", "scene"}) || (fitted && cameraMoved) ||
+                               (point && app.changed("lamp-pos")) ||
                                (exponential && app.changed({"filter", "esm-exponent"}));
         if (shadows && redrawMap) {
             auto pass = app.pass("shadow");
@@ -354,11 +372,22 @@ int main(int argc, char** argv) {
             // wall's depth from its lit side, so lit surfaces never compare with themselves.
             // (The simple variant culls back faces, as the text's first try.)
             glCullFace(simple || app.knob("cull") == "back" ? GL_BACK : GL_FRONT);
+            GLuint depthProgramID = depthShaders.get({{"DISTANCE", point}});
+            if (!depthProgramID) {
+                app.fail("cannot build the shader program");
+                break;
+            }
             glUseProgram(depthProgramID);
+            GLint depthMatrixID = glGetUniformLocation(depthProgramID, "depthMVP");
+            GLint depthModelID = glGetUniformLocation(depthProgramID, "depthM");  // the cube's only
+            glUniform3f(glGetUniformLocation(depthProgramID, "LampPosition"), lamp.x, lamp.y, lamp.z);
+            glUniform1f(glGetUniformLocation(depthProgramID, "LampFar"), PointShadowMap::kFar);
             glEnableVertexAttribArray(0);
             // Everything that casts, seen through one box of light.
             auto drawCasters = [&](const glm::mat4& depthVP) {
+                const glm::mat4 identity(1.0f);
                 glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &depthVP[0][0]);
+                glUniformMatrix4fv(depthModelID, 1, GL_FALSE, &identity[0][0]);
                 glBindBuffer(GL_ARRAY_BUFFER, room.vertexbuffer);
                 glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
                 glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, room.elementbuffer);
@@ -366,12 +395,19 @@ int main(int argc, char** argv) {
                 if (moving) {
                     glm::mat4 boxDepthMVP = depthVP * boxModelMatrix;
                     glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &boxDepthMVP[0][0]);
+                    glUniformMatrix4fv(depthModelID, 1, GL_FALSE, &boxModelMatrix[0][0]);
                     glBindBuffer(GL_ARRAY_BUFFER, box.vertexbuffer);
                     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
                     glDrawArrays(GL_TRIANGLES, 0, MovingBox::vertexCount);
                 }
             };
-            if (fitted) {  // each cascade's box, fitted to its slice of the view, into its layer
+            if (point) {  // six faces, six passes
+                for (int i = 0; i < 6; ++i) {
+                    pointMap.bindFace(i);
+                    glClear(GL_DEPTH_BUFFER_BIT);
+                    drawCasters(PointShadowMap::faceViewProjection(lamp, i));
+                }
+            } else if (fitted) {  // each cascade's box, fitted to its slice of the view, into its layer
                 cascadedMap.fit(ViewMatrix, glm::radians(ogl::controls().fieldOfView()),
                                 float(app.width()) / float(app.height()), ogl::controls().farPlane, room.bounds,
                                 lightInvDir);
@@ -430,13 +466,19 @@ int main(int argc, char** argv) {
                 glUniform1fv(glGetUniformLocation(programID, "CascadeFar"), cascadedMap.count, cascadeFar);
                 glUniform1fv(glGetUniformLocation(programID, "BiasScale"), cascadedMap.count, biasScales);
             } else {
-                glUniform1f(glGetUniformLocation(programID, "BiasScale"), biasScale);
+                glUniform1f(glGetUniformLocation(programID, "BiasScale"), point ? 1.0f : biasScale);
+            }
+            if (point) {
+                glUniform3f(glGetUniformLocation(programID, "LampPosition"), lamp.x, lamp.y, lamp.z);
+                glUniform1f(glGetUniformLocation(programID, "LampFar"), PointShadowMap::kFar);
             }
 
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, Texture);
             glActiveTexture(GL_TEXTURE1);  // the shadow map, read through the sampler the shader expects
-            if (fitted)
+            if (point)
+                glBindTexture(GL_TEXTURE_CUBE_MAP, pointMap.cube);
+            else if (fitted)
                 glBindTexture(GL_TEXTURE_2D_ARRAY, cascadedMap.depthTextures);
             else
                 glBindTexture(GL_TEXTURE_2D, shadowMap.depthTexture);
@@ -480,7 +522,7 @@ int main(int argc, char** argv) {
             auto pass = app.pass("debug");
             // The map in the bottom-left corner, over the scene (no depth test), through the
             // sampler without compare mode; fitted maps side by side, cascade 0 first.
-            GLuint quad_programID = quadShaders.get({{"LAYERED", fitted}});
+            GLuint quad_programID = quadShaders.get({{"LAYERED", point ? 2 : fitted ? 1 : 0}});
             if (!quad_programID) {
                 app.fail("cannot build the shader program");
                 break;
@@ -492,7 +534,7 @@ int main(int argc, char** argv) {
             glEnableVertexAttribArray(0);
             glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
             glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-            const int maps = fitted ? cascadedMap.count : 1;
+            const int maps = point ? 6 : fitted ? cascadedMap.count : 1;
             const int side = std::min(std::min(app.width(), app.height()) * 2 / 5, app.width() / maps);
             for (int i = 0; i < maps; ++i) {
                 glViewport(i * side, 0, side, side);
@@ -506,6 +548,7 @@ int main(int argc, char** argv) {
 
     deleteShadowMap(shadowMap);
     cascadedMap.destroy();
+    pointMap.destroy();
     esm.destroy();
     box.destroy();
     glDeleteSamplers(1, &shadowSampler);
@@ -519,7 +562,7 @@ int main(int argc, char** argv) {
     simpleShaders.deleteAll();
     quadShaders.deleteAll();
     esmFilters.deleteAll();
-    glDeleteProgram(depthProgramID);
+    depthShaders.deleteAll();
     glDeleteTextures(1, &Texture);
     glDeleteVertexArrays(1, &VertexArrayID);
 

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -330,7 +332,8 @@ TEST(Tutorial16Shadows, OnChangeDrawsTheMapOnlyWhenItChangesAndGivesTheSamePictu
                               " --cascades 3 --set camera=0,0,5,180,0@6", " --light-frustum fit --set camera=2,3,6,170,-10@4",
                               " --set scene=field@5", " --set cascades=2@7",
                               // the exponential map is filtered again with the map, or with its exponent
-                              " --filter esm --set esm-exponent=30@6", " --set filter=esm@5"}) {
+                              " --filter esm --set esm-exponent=30@6", " --set filter=esm@5",
+                              " --light point --set lamp-pos=1,0,-3@6", " --set light=point@4"}) {
         LessonRun every = renderLesson(kLesson, "egl", camera + flags + " --shadow-update every-frame");
         LessonRun onChange = renderLesson(kLesson, "egl", camera + flags);
         ASSERT_EQ(every.exitCode, 0) << every.output;
@@ -398,4 +401,84 @@ TEST(Tutorial16Shadows, ExponentialShadowsBleedLightNearTheOccludersFootOnly) {
     EXPECT_GT(esmNear, esmFar + 0.05) << "light bleeds in near the foot";
     EXPECT_LT(esmFar, 0.3) << "and not far from it";
     EXPECT_GT(bleedNear, esmNear + 0.05) << "more with a smaller exponent";
+}
+
+namespace {
+// A cage for the point light: six walls 5 m from the lamp at the origin and a 0.6 m cube 2 m out
+// along each axis, 0.64 m off it (so that its shadow is off the face's centre, where a face drawn
+// turned or mirrored would put it elsewhere), as an OBJ of closed boxes (counter-clockwise from
+// outside).
+std::string cageObj() {
+    std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
+    for (int k = 0; k < 3; ++k)
+        for (float s : {1.0f, -1.0f}) {
+            glm::vec3 lo(-5.5f), hi(5.5f), c(0.0f);
+            (s > 0 ? lo : hi)[k] = 5.0f * s;  // the wall: from 5 to 5.5 m out along the axis
+            boxes.push_back({glm::min(lo, hi), glm::max(lo, hi)});
+            c[k] = 2.0f * s, c[(k + 1) % 3] = 0.64f;
+            boxes.push_back({c - glm::vec3(0.3f), c + glm::vec3(0.3f)});
+        }
+    std::ostringstream obj;
+    obj << "o Cage\nvt 0.5 0.5\nvn 1 0 0\nvn -1 0 0\nvn 0 1 0\nvn 0 -1 0\nvn 0 0 1\nvn 0 0 -1\n";
+    int base = 1;
+    for (auto [lo, hi] : boxes) {
+        for (int c = 0; c < 8; ++c)
+            obj << "v " << (c & 1 ? hi : lo).x << " " << (c & 2 ? hi : lo).y << " " << (c & 4 ? hi : lo).z << "\n";
+        // The faces as corner bits, counter-clockwise seen from outside, with their normal.
+        const int faces[6][4] = {{1, 3, 7, 5}, {0, 4, 6, 2}, {2, 6, 7, 3}, {0, 1, 5, 4}, {4, 5, 7, 6}, {0, 2, 3, 1}};
+        for (int f = 0; f < 6; ++f) {
+            auto corner = [&](int i) { return std::to_string(base + faces[f][i]) + "/1/" + std::to_string(f + 1); };
+            obj << "f " << corner(0) << " " << corner(1) << " " << corner(2) << "\n";
+            obj << "f " << corner(0) << " " << corner(2) << " " << corner(3) << "\n";
+        }
+        base += 8;
+    }
+    return obj.str();
+}
+}  // namespace
+
+// --light point from first principles: a lamp in a closed cage with a cube on each of its six
+// sides. Each cube's shadow falls on the wall behind it, along its axis, which the lamp's cube map
+// sees through one face each; the wall points where the face turned or mirrored would put it are
+// lit. Seen from inside the cage, off the lamp, through --show-visibility (white lit, 0.2 in full
+// shadow).
+TEST(Tutorial16Shadows, ThePointLightShadowsACasterOnEachOfItsSixSides) {
+    const std::string dir = tempPath("cage");
+    ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+    {
+        std::ofstream out(dir + "/room_thickwalls.obj");
+        out << cageObj();
+    }
+    for (int k = 0; k < 3; ++k)
+        for (float s : {1.0f, -1.0f}) {
+            glm::vec3 a(0.0f), p1(0.0f), p2(0.0f);
+            a[k] = s, p1[(k + 1) % 3] = 1, p2[(k + 2) % 3] = 1;
+            const glm::vec3 shadowed = 5.0f * a + 1.6f * p1;  // the cube's centre, carried out to the wall
+            const glm::vec3 eye = 0.5f * a + 3.0f * p2, look = glm::normalize(5.0f * a - eye);
+            const float yaw = glm::degrees(std::atan2(look.x, look.z)), pitch = glm::degrees(std::asin(look.y));
+            std::ostringstream pose;
+            pose << eye.x << "," << eye.y << "," << eye.z << "," << yaw << "," << pitch;
+            LessonRun run = renderLesson(kLesson, "egl", "--assets " + dir + " --light point --lamp-pos 0,0,0 "
+                                                         "--show-visibility --camera " + pose.str());
+            ASSERT_EQ(run.exitCode, 0) << run.output;
+            ogl::Controls c;
+            ASSERT_TRUE(c.setPose(pose.str()));
+            ogl::InputState in;
+            in.width = W, in.height = H;
+            c.update(in);
+            auto pixel = [&](glm::vec3 p) {
+                glm::vec4 clip = c.projectionMatrix() * c.viewMatrix() * glm::vec4(p, 1.0f);
+                return glm::vec2((clip.x / clip.w + 1) * 0.5f * W, (1 - clip.y / clip.w) * 0.5f * H);
+            };
+            const std::string side = std::string(s > 0 ? "+" : "-") + "xyz"[k];
+            auto inView = [](glm::vec2 px) { return px.x > 2 && px.x < W - 2 && px.y > 2 && px.y < H - 2; };
+            glm::vec2 ps = pixel(shadowed);
+            ASSERT_TRUE(inView(ps)) << side << " " << pose.str();
+            EXPECT_LT(lumaAround(run.image, ps) / 255, 0.25) << side << ": the cube's shadow on the wall";
+            for (glm::vec3 lit : {5.0f * a - 1.6f * p1, 5.0f * a + 1.6f * p2, 5.0f * a - 1.6f * p2}) {
+                glm::vec2 pl = pixel(lit);
+                ASSERT_TRUE(inView(pl)) << side << " " << pose.str();
+                EXPECT_GT(lumaAround(run.image, pl) / 255, 0.95) << side << ": lit where a turned face would shadow";
+            }
+        }
 }
