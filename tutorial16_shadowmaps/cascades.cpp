@@ -112,15 +112,15 @@ LightBox fitLightBox(const glm::mat4& cameraView, float fovYRadians, float aspec
     return b;
 }
 
-std::string CascadedShadowMap::make(int cascades, int mapSize) {
+std::string CascadedShadowMap::make(int cascades, int lightCount, int mapSize) {
     destroy();
-    count = cascades, size = mapSize;
-    boxes.assign(size_t(cascades), LightBox());
+    count = cascades, lights = lightCount, size = mapSize;
+    boxes.assign(size_t(layers()), LightBox());
     // 24 bits: a fitted box spans the scene's whole depth toward the light, a kilometre on the
     // field, where 16 bits would step by 1.5 cm.
     glGenTextures(1, &depthTextures);
     glBindTexture(GL_TEXTURE_2D_ARRAY, depthTextures);
-    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT24, mapSize, mapSize, cascades, 0, GL_DEPTH_COMPONENT,
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT24, mapSize, mapSize, layers(), 0, GL_DEPTH_COMPONENT,
                  GL_UNSIGNED_INT, nullptr);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -141,7 +141,7 @@ void CascadedShadowMap::destroy() {
     glDeleteFramebuffers(1, &framebuffer);
     glDeleteTextures(1, &depthTextures);
     framebuffer = depthTextures = 0;
-    count = size = 0;
+    count = lights = size = 0;
     boxes.clear();
 }
 
@@ -152,7 +152,7 @@ void CascadedShadowMap::bindLayer(int i) const {
 }
 
 void CascadedShadowMap::fit(const glm::mat4& cameraView, float fovYRadians, float aspect, float zFar,
-                            const Bounds& scene, glm::vec3 lightInvDir) {
+                            const Bounds& scene, const std::vector<glm::vec3>& lightInvDirs) {
     // Shadows are needed only as far as the scene reaches in the view, not to the far plane.
     const float zNear = 0.1f;
     float farthest = zNear + 1.0f;
@@ -164,12 +164,15 @@ void CascadedShadowMap::fit(const glm::mat4& cameraView, float fovYRadians, floa
     farthest = std::min(farthest, zFar);
     // lambda 0.75: mostly logarithmic, the usual choice for a ground seen to the horizon.
     std::vector<float> splits = practicalSplits(count, zNear, farthest, 0.75f);
-    float sliceNear = zNear;
-    for (int i = 0; i < count; ++i) {
-        boxes[size_t(i)] =
-            count == 1 ? fitTightLightBox(cameraView, fovYRadians, aspect, sliceNear, splits[0], scene, lightInvDir)
-                       : fitLightBox(cameraView, fovYRadians, aspect, sliceNear, splits[size_t(i)], scene,
-                                     lightInvDir, size);
-        sliceNear = splits[size_t(i)];
+    for (int light = 0; light < lights; ++light) {
+        const glm::vec3 dir = lightInvDirs[size_t(light)];
+        float sliceNear = zNear;
+        for (int i = 0; i < count; ++i) {
+            boxes[size_t(light * count + i)] =
+                count == 1 ? fitTightLightBox(cameraView, fovYRadians, aspect, sliceNear, splits[0], scene, dir)
+                           : fitLightBox(cameraView, fovYRadians, aspect, sliceNear, splits[size_t(i)], scene, dir,
+                                         size);
+            sliceNear = splits[size_t(i)];
+        }
     }
 }

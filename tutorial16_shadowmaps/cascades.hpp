@@ -45,21 +45,24 @@ LightBox fitLightBox(const glm::mat4& cameraView, float fovYRadians, float aspec
 LightBox fitTightLightBox(const glm::mat4& cameraView, float fovYRadians, float aspect, float sliceNear,
                           float sliceFar, const Bounds& scene, glm::vec3 lightInvDir);
 
-// Up to 4 maps in the layers of one depth texture array (a sampler2DArrayShadow in the shader),
-// drawn one layer at a time through one framebuffer.
+// Up to 4 cascades for each of up to 4 lights (--lights), in the layers of one depth texture
+// array (a sampler2DArrayShadow in the shader), drawn one layer at a time through one
+// framebuffer: light i's cascade c is layer i * count + c.
 struct CascadedShadowMap {
-    static constexpr int kMaxCascades = 4;
+    static constexpr int kMaxCascades = 4, kMaxLights = 4;
     GLuint framebuffer = 0, depthTextures = 0;
-    int count = 0, size = 0;
-    std::vector<LightBox> boxes;
+    int count = 0, lights = 0, size = 0;  // cascades per light, lights
+    std::vector<LightBox> boxes;          // a layer each
 
-    std::string make(int cascades, int mapSize);  // "" or why it failed
+    std::string make(int cascades, int lightCount, int mapSize);  // "" or why it failed
+    int layers() const { return count * lights; }
     void destroy();
     bool made() const { return framebuffer != 0; }
     // Points the framebuffer at cascade i's layer, with the viewport on all of it.
     void bindLayer(int i) const;
-    // Fits every cascade to the camera: splits of [0.1, farthest scene point seen, at most zFar].
-    // One map takes the text's tight box; cascades take stable ones.
+    // Fits every cascade of light i to the camera, seen along lightInvDirs[i]: splits of [0.1,
+    // farthest scene point seen, at most zFar]. One map takes the text's tight box; cascades take
+    // stable ones.
     void fit(const glm::mat4& cameraView, float fovYRadians, float aspect, float zFar, const Bounds& scene,
-             glm::vec3 lightInvDir);
+             const std::vector<glm::vec3>& lightInvDirs);
 };

@@ -157,6 +157,10 @@ int main(int argc, char** argv) {
                   ogl::Knob::integer("cascades", 1, "2..4: that many fitted boxes, near ones small, far ones large "
                                                     "(directional light, full variant, whatever --light-frustum)",
                                      1, CascadedShadowMap::kMaxCascades),
+                  ogl::Knob::integer("lights", 1, "that many directional lights, each with its own map(s): "
+                                                  "(0.5,2,2) turned about y by 90 degrees for each next one, "
+                                                  "warm, cool, green, pink, 1/N as bright each (full variant)",
+                                     1, CascadedShadowMap::kMaxLights),
                   ogl::Knob::flag("show-cascades", "tint each cascade: red, green, blue, yellow (with fitted maps)"),
                   ogl::Knob::flag("show-visibility", "draw only the shadow test's visibility: white lit, 0.2 grey in "
                                                      "full shadow (full variant; for tools/shadowtruth)"),
@@ -254,6 +258,13 @@ int main(int argc, char** argv) {
         // Fitted boxes (one, or a cascade of them) for the directional light in the full variant;
         // the spot light keeps its frustum and the simple variant the text's box.
         const bool fitted = !simple && !spot && !point && (app.knob("light-frustum") == "fit" || cascades > 1);
+        const int lightCount = simple || spot || point ? 1 : int(app.knobNumber("lights"));
+        // Fitted maps and several lights' maps are layers of one texture array.
+        const bool layered = fitted || lightCount > 1;
+        std::vector<glm::vec3> lightDirs;  // towards each light: the text's, then turned about y
+        for (int i = 0; i < lightCount; ++i)
+            lightDirs.push_back(glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(90.0f * float(i)), glm::vec3(0, 1, 0)) *
+                                          glm::vec4(lightInvDir, 0.0f)));
         const bool exponential = shadows && !simple && !point && filter == "esm";
         const std::string lookup = point && filter == "esm" ? "pcf" : filter;
         if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
@@ -269,7 +280,8 @@ int main(int argc, char** argv) {
             }
             ogl::controls().farPlane = field ? 1000.0f : 100.0f;  // the field reaches 700 m
         }
-        const bool newMap = app.changed({"shadows", "shadow-size", "light-frustum", "cascades", "variant", "light"});
+        const bool newMap =
+            app.changed({"shadows", "shadow-size", "light-frustum", "cascades", "variant", "light", "lights"});
         if (newMap) {
             deleteShadowMap(shadowMap);
             cascadedMap.destroy();
@@ -278,7 +290,8 @@ int main(int argc, char** argv) {
             if (shadows && point)
                 error = pointMap.make(shadowSize);
             else if (shadows)
-                error = fitted ? cascadedMap.make(cascades, shadowSize) : makeShadowMap(shadowMap, shadowSize);
+                error = layered ? cascadedMap.make(fitted ? cascades : 1, lightCount, shadowSize)
+                                : makeShadowMap(shadowMap, shadowSize);
             if (!error.empty()) {
                 app.fail(error);
                 break;
@@ -286,12 +299,22 @@ int main(int argc, char** argv) {
         }
         if (newMap || app.changed("filter")) {  // the exponential maps, a layer per depth map
             esm.destroy();
-            std::string error = exponential ? esm.make(fitted ? cascades : 1, shadowSize) : "";
+            std::string error = exponential ? esm.make(layered ? cascadedMap.layers() : 1, shadowSize) : "";
             if (!error.empty()) {
                 app.fail(error);
                 break;
             }
         }
+        // The text's box, holding the room; on the field, one grown to hold all of it.
+        auto fixedBox = [&](glm::vec3 towardLight) {
+            if (field) return boxAround(room.bounds, towardLight);
+            LightBox b;  // depth range 30
+            b.viewProjection = glm::ortho<float>(-10, 10, -10, 10, -10, 20) *
+                               glm::lookAt(towardLight, glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+            return b;
+        };
+        if (cascadedMap.made() && !fitted && (newMap || app.changed("scene")))  // --lights: a fixed box each
+            for (int i = 0; i < lightCount; ++i) cascadedMap.boxes[size_t(i)] = fixedBox(lightDirs[size_t(i)]);
         if (app.changed({"light", "scene"})) {  // GLM now takes radians where the text's took degrees
             glm::mat4 depthProjectionMatrix = glm::ortho<float>(-10, 10, -10, 10, -10, 20);
             glm::mat4 depthViewMatrix = glm::lookAt(lightInvDir, glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
@@ -303,7 +326,7 @@ int main(int argc, char** argv) {
             depthMVP = depthProjectionMatrix * depthViewMatrix * depthModelMatrix;
             biasScale = 1.0f;
             if (field && !spot && !point) {  // the text's box, grown to hold the whole field
-                LightBox whole = boxAround(room.bounds, lightInvDir);
+                LightBox whole = fixedBox(lightInvDir);
                 depthMVP = whole.viewProjection, biasScale = 30.0f / whole.depthRange;
             }
             depthBiasMVP = biasMatrix * depthMVP;
@@ -321,7 +344,7 @@ int main(int argc, char** argv) {
             glSamplerParameteri(shadowSampler, GL_TEXTURE_MIN_FILTER, filtering);
         }
         if (app.changed({"variant", "shadows", "light", "filter", "bias", "early-bail", "light-frustum", "cascades",
-                         "show-cascades", "show-visibility", "lamp-pos"})) {
+                         "show-cascades", "show-visibility", "lamp-pos", "lights"})) {
             // The program for these settings (see ShadowMapping.fragmentshader), with its uniforms.
             const std::string bias = app.knob("bias");
             ogl::Defines defines = {{"SHADOWS", shadows}, {"SPOT_LIGHT", spot}};
@@ -330,8 +353,9 @@ int main(int argc, char** argv) {
                 defines.push_back({"FILTER", int(std::find(kFilters.begin(), kFilters.end(), lookup) - kFilters.begin())});
                 defines.push_back({"BIAS", bias == "slope" ? 2 : bias == "fixed" ? 1 : 0});
                 defines.push_back({"EARLY_BAIL", app.knobOn("early-bail")});
-                defines.push_back({"CASCADES", shadows && fitted ? cascades : 0});
-                defines.push_back({"SHOW_CASCADES", app.knobOn("show-cascades")});
+                defines.push_back({"CASCADES", shadows && layered ? (fitted ? cascades : 1) : 0});
+                defines.push_back({"LIGHTS", lightCount});
+                defines.push_back({"SHOW_CASCADES", app.knobOn("show-cascades") && fitted});
                 defines.push_back({"SHOW_VISIBILITY", app.knobOn("show-visibility")});
             }
             programID = (simple ? simpleShaders : fullShaders).get(defines);
@@ -349,7 +373,13 @@ int main(int argc, char** argv) {
             glm::vec3 position = point ? lamp : lightPos;
             glUniform3f(glGetUniformLocation(programID, "LightPosition_worldspace"), position.x, position.y, position.z);
             glUniform3f(glGetUniformLocation(programID, "LightColor"), 1, 1, 1);
-            glUniform1f(glGetUniformLocation(programID, "LightPower"), 1.0f);  // upstream's, for a directional light
+            glUniform1f(glGetUniformLocation(programID, "LightPower"), 1.0f / float(lightCount));  // upstream's: 1
+            if (lightCount > 1) {
+                const GLfloat colors[CascadedShadowMap::kMaxLights][3] = {
+                    {1.0f, 0.85f, 0.7f}, {0.7f, 0.85f, 1.0f}, {0.8f, 1.0f, 0.7f}, {1.0f, 0.7f, 0.9f}};
+                glUniform3fv(glGetUniformLocation(programID, "LightInvDirections"), lightCount, &lightDirs[0][0]);
+                glUniform3fv(glGetUniformLocation(programID, "LightColors"), lightCount, &colors[0][0]);
+            }
             glUniform1i(glGetUniformLocation(programID, "myTextureSampler"), 0);
             glUniform1i(glGetUniformLocation(programID, "shadowMap"), 1);
             glUniform1i(glGetUniformLocation(programID, "shadowMaps"), 1);  // the cascades' array, there too
@@ -407,11 +437,12 @@ int main(int argc, char** argv) {
                     glClear(GL_DEPTH_BUFFER_BIT);
                     drawCasters(PointShadowMap::faceViewProjection(lamp, i));
                 }
-            } else if (fitted) {  // each cascade's box, fitted to its slice of the view, into its layer
-                cascadedMap.fit(ViewMatrix, glm::radians(ogl::controls().fieldOfView()),
-                                float(app.width()) / float(app.height()), ogl::controls().farPlane, room.bounds,
-                                lightInvDir);
-                for (int i = 0; i < cascadedMap.count; ++i) {
+            } else if (layered) {  // each light's boxes (fitted to slices of the view), a layer each
+                if (fitted)
+                    cascadedMap.fit(ViewMatrix, glm::radians(ogl::controls().fieldOfView()),
+                                    float(app.width()) / float(app.height()), ogl::controls().farPlane, room.bounds,
+                                    lightDirs);
+                for (int i = 0; i < cascadedMap.layers(); ++i) {
                     cascadedMap.bindLayer(i);
                     glClear(GL_DEPTH_BUFFER_BIT);
                     drawCasters(cascadedMap.boxes[size_t(i)].viewProjection);
@@ -428,10 +459,10 @@ int main(int argc, char** argv) {
         if (shadows && redrawMap && exponential) {
             auto pass = app.pass("esm_filter");
             const float exponent = float(app.knobNumber("esm-exponent"));
-            GLuint depth = fitted ? cascadedMap.depthTextures : shadowMap.depthTexture;
+            GLuint depth = layered ? cascadedMap.depthTextures : shadowMap.depthTexture;
             bool filtered = true;
             for (int i = 0; i < esm.layers && filtered; ++i)
-                filtered = esm.filter(esmFilters, quad_vertexbuffer, depth, fitted, i, exponent, spot ? spotNear : 0.0f,
+                filtered = esm.filter(esmFilters, quad_vertexbuffer, depth, layered, i, exponent, spot ? spotNear : 0.0f,
                                       spot ? spotFar : 0.0f);
             if (!filtered) {
                 app.fail("cannot build the shader program");
@@ -453,18 +484,19 @@ int main(int argc, char** argv) {
             glUniformMatrix4fv(ModelMatrixID, 1, GL_FALSE, &ModelMatrix[0][0]);
             glUniformMatrix4fv(ViewMatrixID, 1, GL_FALSE, &ViewMatrix[0][0]);
             glUniformMatrix4fv(DepthBiasID, 1, GL_FALSE, &depthBiasMVP[0][0]);
-            if (fitted && shadows) {  // every cascade's box, from world space, and where it ends
-                glm::mat4 depthBiasVP[CascadedShadowMap::kMaxCascades];
-                float cascadeFar[CascadedShadowMap::kMaxCascades], biasScales[CascadedShadowMap::kMaxCascades];
-                for (int i = 0; i < cascadedMap.count; ++i) {
+            if (layered && shadows) {  // every layer's box, from world space, and where each cascade ends
+                constexpr int kMaxLayers = CascadedShadowMap::kMaxCascades * CascadedShadowMap::kMaxLights;
+                glm::mat4 depthBiasVP[kMaxLayers];
+                float cascadeFar[kMaxLayers], biasScales[kMaxLayers];
+                for (int i = 0; i < cascadedMap.layers(); ++i) {
                     const LightBox& b = cascadedMap.boxes[size_t(i)];
                     depthBiasVP[i] = biasMatrix * b.viewProjection;
                     cascadeFar[i] = b.splitFar, biasScales[i] = 30.0f / b.depthRange;
                 }
-                glUniformMatrix4fv(glGetUniformLocation(programID, "DepthBiasVP"), cascadedMap.count, GL_FALSE,
+                glUniformMatrix4fv(glGetUniformLocation(programID, "DepthBiasVP"), cascadedMap.layers(), GL_FALSE,
                                    &depthBiasVP[0][0][0]);
                 glUniform1fv(glGetUniformLocation(programID, "CascadeFar"), cascadedMap.count, cascadeFar);
-                glUniform1fv(glGetUniformLocation(programID, "BiasScale"), cascadedMap.count, biasScales);
+                glUniform1fv(glGetUniformLocation(programID, "BiasScale"), cascadedMap.layers(), biasScales);
             } else {
                 glUniform1f(glGetUniformLocation(programID, "BiasScale"), point ? 1.0f : biasScale);
             }
@@ -478,7 +510,7 @@ int main(int argc, char** argv) {
             glActiveTexture(GL_TEXTURE1);  // the shadow map, read through the sampler the shader expects
             if (point)
                 glBindTexture(GL_TEXTURE_CUBE_MAP, pointMap.cube);
-            else if (fitted)
+            else if (layered)
                 glBindTexture(GL_TEXTURE_2D_ARRAY, cascadedMap.depthTextures);
             else
                 glBindTexture(GL_TEXTURE_2D, shadowMap.depthTexture);
@@ -522,7 +554,7 @@ int main(int argc, char** argv) {
             auto pass = app.pass("debug");
             // The map in the bottom-left corner, over the scene (no depth test), through the
             // sampler without compare mode; fitted maps side by side, cascade 0 first.
-            GLuint quad_programID = quadShaders.get({{"LAYERED", point ? 2 : fitted ? 1 : 0}});
+            GLuint quad_programID = quadShaders.get({{"LAYERED", point ? 2 : layered ? 1 : 0}});
             if (!quad_programID) {
                 app.fail("cannot build the shader program");
                 break;
@@ -534,7 +566,7 @@ int main(int argc, char** argv) {
             glEnableVertexAttribArray(0);
             glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
             glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-            const int maps = point ? 6 : fitted ? cascadedMap.count : 1;
+            const int maps = point ? 6 : layered ? cascadedMap.layers() : 1;
             const int side = std::min(std::min(app.width(), app.height()) * 2 / 5, app.width() / maps);
             for (int i = 0; i < maps; ++i) {
                 glViewport(i * side, 0, side, side);

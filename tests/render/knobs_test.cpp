@@ -93,6 +93,7 @@ INSTANTIATE_TEST_SUITE_P(
         LiveCase{"l16_filter_esm", "tutorial16_shadowmaps", "filter", "esm", "--camera 11,7,3,-110,-32 --cascades 2"},
         LiveCase{"l16_light_point", "tutorial16_shadowmaps", "light", "point", "--camera 11,7,3,-110,-32"},
         LiveCase{"l16_lamp_pos", "tutorial16_shadowmaps", "lamp-pos", "2,-1,-4", "--camera 11,7,3,-110,-32 --light point"},
+        LiveCase{"l16_lights", "tutorial16_shadowmaps", "lights", "3", "--camera 11,7,3,-110,-32"},
         LiveCase{"l16_show_visibility", "tutorial16_shadowmaps", "show-visibility", "on", "--camera 11,7,3,-110,-32"},
         LiveCase{"l17_quat_euler", "tutorial17_rotations", "quat-euler", "0,90,0", "--look-at off"},
         LiveCase{"l18_variant", "tutorial18_particles", "variant", "billboards", "--camera 0.72,1.8,1.2,-149.04,-49.18"},

@@ -333,7 +333,8 @@ TEST(Tutorial16Shadows, OnChangeDrawsTheMapOnlyWhenItChangesAndGivesTheSamePictu
                               " --set scene=field@5", " --set cascades=2@7",
                               // the exponential map is filtered again with the map, or with its exponent
                               " --filter esm --set esm-exponent=30@6", " --set filter=esm@5",
-                              " --light point --set lamp-pos=1,0,-3@6", " --set light=point@4"}) {
+                              " --light point --set lamp-pos=1,0,-3@6", " --set light=point@4",
+                              " --set lights=3@6", " --lights 2 --cascades 2 --set camera=1,1,5,180,0@5"}) {
         LessonRun every = renderLesson(kLesson, "egl", camera + flags + " --shadow-update every-frame");
         LessonRun onChange = renderLesson(kLesson, "egl", camera + flags);
         ASSERT_EQ(every.exitCode, 0) << every.output;
@@ -481,4 +482,58 @@ TEST(Tutorial16Shadows, ThePointLightShadowsACasterOnEachOfItsSixSides) {
                 EXPECT_GT(lumaAround(run.image, pl) / 255, 0.95) << side << ": lit where a turned face would shadow";
             }
         }
+}
+
+// --lights N: each light has its own map. Deep in the first pillar's shadow along each light's
+// direction the floor is darker than without shadows (that light's share is gone), while a point
+// open to every light is as bright; and light 0's shadows (--show-visibility) are those of one light.
+TEST(Tutorial16Shadows, SeveralLightsEachCastTheirOwnShadow) {
+    Camera cam;
+    const int n = 4;
+    LessonRun lit = render("--lights 4");
+    LessonRun off = render("--lights 4 --shadows off");
+    ASSERT_EQ(lit.exitCode, 0) << lit.output;
+    ASSERT_EQ(off.exitCode, 0) << off.output;
+    const assetgen::RoomBox& pillar = assetgen::kRoomBoxes[3];
+    glm::vec3 c((pillar.min[0] + pillar.max[0]) / 2, (pillar.min[1] + pillar.max[1]) / 2,
+                (pillar.min[2] + pillar.max[2]) / 2);
+    std::vector<glm::vec3> dirs;
+    for (int i = 0; i < n; ++i) {  // the lesson's: (0.5,2,2) turned about y by 90 degrees each
+        float a = glm::radians(90.0f * float(i));
+        dirs.push_back({kLightInvDir.x * std::cos(a) + kLightInvDir.z * std::sin(a), kLightInvDir.y,
+                        -kLightInvDir.x * std::sin(a) + kLightInvDir.z * std::cos(a)});
+    }
+    auto shadowedBy = [&](glm::vec3 p, glm::vec3 dir) {
+        for (float dx : {-0.1f, 0.0f, 0.1f})
+            for (float dz : {-0.1f, 0.0f, 0.1f})
+                if (!blocked(p + glm::vec3(dx, 1e-3f, dz), dir, std::numeric_limits<float>::infinity())) return false;
+        return true;
+    };
+    for (int i = 0; i < n; ++i) {
+        glm::vec3 p = c - dirs[size_t(i)] * ((kFloorY - c.y) / -dirs[size_t(i)].y);
+        ASSERT_TRUE(shadowedBy(p, dirs[size_t(i)]) && cam.sees(p)) << "light " << i;
+        glm::vec2 px = cam.toPixel(p);
+        EXPECT_LT(lumaAround(lit.image, px) / lumaAround(off.image, px), 0.93) << "light " << i << "'s shadow";
+    }
+    auto litByAll = [&](glm::vec3 p) {  // with a margin: no light's shadow within 0.3
+        for (const glm::vec3& d : dirs)
+            for (float dx : {-0.3f, 0.0f, 0.3f})
+                for (float dz : {-0.3f, 0.0f, 0.3f})
+                    if (blocked(p + glm::vec3(dx, 1e-3f, dz), d, std::numeric_limits<float>::infinity())) return false;
+        return true;
+    };
+    glm::vec3 open(0.0f);
+    bool found = false;
+    for (float x = -6.0f; x <= 6.0f && !found; x += 0.25f)
+        for (float z = -6.0f; z <= 6.0f && !found; z += 0.25f)
+            if (litByAll({x, kFloorY, z}) && cam.sees({x, kFloorY, z})) open = {x, kFloorY, z}, found = true;
+    ASSERT_TRUE(found) << "a floor point no light's shadow reaches";
+    EXPECT_NEAR(lumaAround(lit.image, cam.toPixel(open)) / lumaAround(off.image, cam.toPixel(open)), 1.0, 0.02);
+
+    LessonRun one = render("--show-visibility");
+    LessonRun four = render("--show-visibility --lights 4");
+    ASSERT_EQ(one.exitCode, 0) << one.output;
+    ASSERT_EQ(four.exitCode, 0) << four.output;
+    // The same box for light 0; its map is a layer of 24 bits instead of the text's 16-bit texture.
+    EXPECT_LT(ogl::compareImages(one.image, four.image, 8).failFraction(), 0.003);
 }
