@@ -3,7 +3,7 @@
 # reference (tools/imgdiff: PSNR, failing pixels) and timed (--benchmark), written to
 # out/accuracy/sweep.csv, sweep.md and sweep.png (README "What accuracy costs"). The knobs:
 #   shadow     lesson 16 shadow-map size 256..4096 x filter        (ref: 4096 poisson16)
-#   truth      lesson 16 on the field: fixed, fit, cascades x size x filter, against ray-traced
+#   truth      lesson 16 on the field: fixed, fit, cascades, esm, point, lights x size x filter, against ray-traced
 #              shadows (tools/shadowtruth), written to truth.csv, truth.md and truth.png
 #   msaa       lessons 4 and 16, --msaa 0/2/4                      (ref: 4x SSAA of msaa 4)
 #   texfilter  lessons 5, 6, 13, 18 --texture-filter nearest..anisotropic (ref: 4x SSAA anisotropic)

@@ -239,7 +239,12 @@ class Sweep:
                     ("fit", 1024, "hard", ["--light-frustum", "fit"]), ("fit", 4096, "hard", ["--light-frustum", "fit"]),
                     ("cascades 2", 1024, "hard", ["--cascades", "2"]), ("cascades 3", 1024, "hard", ["--cascades", "3"]),
                     ("cascades 4", 1024, "hard", ["--cascades", "4"]), ("cascades 4", 2048, "hard", ["--cascades", "4"]),
-                    ("cascades 4", 1024, "poisson4", ["--cascades", "4"])]
+                    ("cascades 4", 1024, "poisson4", ["--cascades", "4"]),
+                    ("fixed", 1024, "esm", []), ("cascades 4", 1024, "esm", ["--cascades", "4"]),
+                    ("point", 1024, "hard", ["--light", "point"]), ("point", 2048, "hard", ["--light", "point"]),
+                    ("point", 1024, "poisson4", ["--light", "point"])]
+        # Several lights: each adds its maps (here 4 cascades each); the mismatch is light 0's.
+        settings += [(f"lights {n}", 1024, "hard", ["--cascades", "4", "--lights", str(n)]) for n in (2, 3, 4)]
         for technique, size, fl, extra in settings:
             flags = ["--scene", "field", "--camera", cam, "--shadow-size", str(size), "--filter", fl] + extra
             tag = f"{technique.replace(' ', '')}-{size}-{fl}"
@@ -248,14 +253,16 @@ class Sweep:
             b = self.render(L, flags + ["--shadow-update", "every-frame"], png, f, w)
             self.render(L, flags + ["--show-visibility"], vis, 3, 0, bench=False)
             penumbra = "0" if fl == "hard" else "1"
+            light = ["--light-pos", "0,0,-2"] if technique == "point" else []  # lesson 16's --lamp-pos
             out = self.r.run([truth, "--obj", obj, "--far", "1000", "--camera", cam, "--visibility", vis,
-                              "--penumbra", penumbra, "--mask", vis.replace("-visibility", "-mask")]).stdout
+                              "--penumbra", penumbra, "--mask", vis.replace("-visibility", "-mask")] + light).stdout
             m = re.search(r"mismatch ([\d.]+) \((\d+) of (\d+) lit-facing pixels; the truth shadows (\d+)", out)
             if not m:
                 sys.exit(f"sweep: FAILED: cannot read shadowtruth's output: {out}")
             row = {"technique": technique, "shadow_size": size, "filter": fl, "penumbra_deg": penumbra,
                    "time_ms": b["frame_ms"]["median"],
-                   "shadow_ms": b["passes"].get("shadow", {}).get("gpu_ms", 0.0),
+                   # the map's passes: the depth pass, and ESM's prefilter where there is one
+                   "shadow_ms": sum(b["passes"].get(k, {}).get("gpu_ms", 0.0) for k in ("shadow", "esm_filter")),
                    "mismatch_pct": 100.0 * float(m.group(1)), "disagreeing": int(m.group(2)),
                    "counted": int(m.group(3)), "truth_shadowed": int(m.group(4))}
             self.truth_rows.append(row)
@@ -458,8 +465,9 @@ def write_truth(rows, out, meta):
             w.writerow({k: (f"{v:.4f}" if isinstance(v, float) else v) for k, v in r.items()})
     md = [f"Measured {meta}. Lesson 16 on `--scene field` from `--camera 20,15,20,200,-20`, the map drawn every "
           "frame. Mismatch: the lit-facing pixels whose shadow state disagrees with the ray-traced truth "
-          "(filtered settings: outside a 1° penumbra band).", "",
-          "| technique | map | filter | frame (ms) | shadow pass (ms) | mismatch | pixels wrong / compared |",
+          "(filtered settings: outside a 1° penumbra band; point: the lamp at 0,0,-2, its own truth; lights N: "
+          "light 0's).", "",
+          "| technique | map | filter | frame (ms) | shadow + esm_filter passes (ms) | mismatch | pixels wrong / compared |",
           "|---|---:|---|---:|---:|---:|---:|"]
     for r in rows:
         md.append(f"| {r['technique']} | {r['shadow_size']} | {r['filter']} | {fmt_ms(r['time_ms'])} | "

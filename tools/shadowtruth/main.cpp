@@ -1,6 +1,6 @@
 // shadowtruth: how often lesson 16's shadows disagree with ray-traced ones (truth.hpp).
 //   shadowtruth --obj SCENE.obj --camera POSE --visibility VIS.png [--far F] [--light-dir X,Y,Z]
-//               [--penumbra DEGREES] [--region X0,Z0,X1,Z1] [--mask OUT.png]
+//               [--light-pos X,Y,Z] [--penumbra DEGREES] [--region X0,Z0,X1,Z1] [--mask OUT.png]
 // VIS.png is lesson 16's picture with --show-visibility, taken with the same --camera.
 #include <cstdio>
 #include <vector>
@@ -15,9 +15,11 @@ namespace {
 
 const char* kUsage =
     "usage: shadowtruth --obj SCENE.obj --camera X,Y,Z,YAW,PITCH --visibility VIS.png [--far F]\n"
-    "                   [--light-dir X,Y,Z] [--penumbra DEGREES] [--region X0,Z0,X1,Z1] [--mask OUT.png]\n"
+    "                   [--light-dir X,Y,Z | --light-pos X,Y,Z] [--penumbra DEGREES] [--region X0,Z0,X1,Z1]\n"
+    "                   [--mask OUT.png]\n"
     "  --far F          the camera's far plane: 100 for lesson 16's room (default), 1000 for its field\n"
     "  --light-dir      towards the directional light (0.5,2,2, lesson 16's)\n"
+    "  --light-pos      a point light there instead (lesson 16's --light point, --lamp-pos)\n"
     "  --penumbra D     leave out points a light D degrees in radius would shadow in part (0: none)\n"
     "  --region         count only points with x in [X0,X1] and z in [Z0,Z1]\n"
     "  --mask OUT.png   the truth: white lit, dark grey shadowed, grey penumbra, red where VIS disagrees\n";
@@ -65,6 +67,8 @@ int main(int argc, char** argv) {
             farPlane = xyz[0];
         } else if (a == "--light-dir" && numbers(v, 3, xyz) && (xyz[0] != 0 || xyz[1] != 0 || xyz[2] != 0)) {
             setup.lightInvDir = {xyz[0], xyz[1], xyz[2]};
+        } else if (a == "--light-pos" && numbers(v, 3, xyz)) {
+            setup.pointLight = true, setup.lightPos = {xyz[0], xyz[1], xyz[2]};
         } else if (a == "--penumbra" && numbers(v, 1, xyz) && xyz[0] >= 0 && xyz[0] < 45) {
             setup.penumbraDegrees = xyz[0];
         } else if (a == "--region" && numbers(v, 4, xyz) && xyz[0] <= xyz[2] && xyz[1] <= xyz[3]) {

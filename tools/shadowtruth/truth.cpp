@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "common/controls.hpp"
@@ -18,15 +19,19 @@ struct Sample {
     bool shadowed = false, penumbra = false;
 };
 
-// Any of 8 rays on the rim of a cone of half-angle `radians` around `axis` disagrees with `centre`.
-bool rimDisagrees(const lightmap::Bvh& bvh, glm::vec3 origin, glm::vec3 axis, float radians, bool centre) {
-    glm::vec3 u = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
-    glm::vec3 v = glm::cross(axis, u);
+// Any of 8 rays on the rim of a cone of half-angle `radians` around `axis` (as long as the way to
+// the light: tMax 1 for a lamp at origin + axis, unbounded for a sun) disagrees with `centre`.
+bool rimDisagrees(const lightmap::Bvh& bvh, glm::vec3 origin, glm::vec3 axis, float radians, bool centre,
+                  float tMax) {
+    const glm::vec3 w = glm::normalize(axis);
+    glm::vec3 u = glm::normalize(glm::cross(w, std::abs(w.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    glm::vec3 v = glm::cross(w, u);
     for (int i = 0; i < 8; ++i) {
         float a = float(i) * 0.785398163f;
         lightmap::Ray r;
         r.origin = origin;
-        r.direction = axis + std::tan(radians) * (std::cos(a) * u + std::sin(a) * v);
+        r.direction = axis + std::tan(radians) * glm::length(axis) * (std::cos(a) * u + std::sin(a) * v);
+        r.tMax = tMax;
         if (bvh.occluded(r) != centre) return true;
     }
     return false;
@@ -74,17 +79,21 @@ Result compare(const Setup& setup, const ogl::Image& visibility, ogl::Image* mas
                 s.depth = hit.t * glm::length(ray.direction);
                 s.normal = n;
                 s.point = ray.origin + hit.t * ray.direction;
-                if (glm::dot(n, L) <= 0.05f) continue;  // turned away, or grazing: no light to shadow
+                // Towards the light: the sun's direction, or the way to the lamp (a segment, tMax 1).
+                const glm::vec3 toLight = setup.pointLight ? setup.lightPos - s.point : L;
+                const float lightT = setup.pointLight ? 1.0f : std::numeric_limits<float>::infinity();
+                if (glm::dot(n, glm::normalize(toLight)) <= 0.05f) continue;  // turned away, or grazing
                 s.surface = true;
                 // Off the surface by a hair that grows with distance (float precision of the hit).
                 glm::vec3 p = s.point + n * (1e-3f + 1e-5f * s.depth);
                 lightmap::Ray shadow;
-                shadow.origin = p, shadow.direction = L;
+                shadow.origin = p, shadow.direction = toLight - (setup.pointLight ? p - s.point : glm::vec3(0.0f));
+                shadow.tMax = lightT;
                 s.shadowed = bvh.occluded(shadow);
                 // The penumbra band: where a light of angular radius `penumbra` would be partly
                 // hidden. A filtered shadow map is a soft shadow of about that kind; inside the
                 // band it is neither right nor wrong against a hard truth, so it is not compared.
-                if (penumbra > 0) s.penumbra = rimDisagrees(bvh, p, L, penumbra, s.shadowed);
+                if (penumbra > 0) s.penumbra = rimDisagrees(bvh, p, shadow.direction, penumbra, s.shadowed, lightT);
             }
     };
     const int threads = int(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));

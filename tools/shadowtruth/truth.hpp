@@ -16,6 +16,8 @@ struct Setup {
     glm::mat4 view{1.0f}, projection{1.0f};             // the camera the picture was taken with
     int width = 0, height = 0;
     glm::vec3 lightInvDir{0.5f, 2.0f, 2.0f};            // towards the light (lesson 16's)
+    bool pointLight = false;                            // a lamp at lightPos instead (--light point)
+    glm::vec3 lightPos{0.0f, 0.0f, -2.0f};
     // 0: compare hard shadows everywhere. Else leave out the penumbra band: the points that a
     // light of this angular radius, in degrees, would shadow only in part (see truth.cpp).
     float penumbraDegrees = 0.0f;
