@@ -111,7 +111,7 @@ TEST(LiveKnobs, ASetOfAnUnknownKnobOrABadValueIsRefusedAtTheStart) {
     EXPECT_NE(unknown.output.find("this lesson has no knob 'frobnicate'"), std::string::npos) << unknown.output;
     LessonRun bad = runCommand(lessonPath("tutorial16_shadowmaps") + " --backend egl --set filter=blurry@3");
     EXPECT_EQ(bad.exitCode, 2);
-    EXPECT_NE(bad.output.find("--filter expects hard|pcf|poisson4|poisson16|stratified, got 'blurry'"),
+    EXPECT_NE(bad.output.find("--filter expects hard|pcf|poisson4|poisson16|stratified|esm, got 'blurry'"),
               std::string::npos)
         << bad.output;
     LessonRun noFrame = runCommand(lessonPath("tutorial16_shadowmaps") + " --backend egl --set filter=hard");

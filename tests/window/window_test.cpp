@@ -406,31 +406,9 @@ TEST(WindowOverlay, AClickOnACheckboxChangesTheKnobAndTheImageAndF1HidesIt) {
                                " click 1 mousemove 900 700"));  // then away: no tooltip
     ASSERT_TRUE(lesson.waitFor("--show-shadowmap on")) << lesson.log();
     ASSERT_TRUE(lesson.waitFrames(3));
-    ASSERT_TRUE(lesson.xdotool("key F12"));
-    ASSERT_TRUE(lesson.waitFor("wrote ")) << lesson.log();
-    ogl::Image window = load(lastWrote(lesson.log()));
 
-    // The map in the bottom-left corner (side 2/5 of 768): as headless draws it, below the
-    // overlay (which grows by a row, under 30 px, when the debug pass appears in its table).
-    Box panel;
-    ASSERT_TRUE(overlayBox(lesson.log(), "window", panel)) << lesson.log();
-    const int top = std::max(768 - 260, panel.y + panel.h + 30);
-    ASSERT_LT(top, 768 - 100) << "the overlay covers the map";
-    LessonRun shown = renderLesson("tutorial16_shadowmaps", "egl", "--size 1024x768 --show-shadowmap " + pose);
-    LessonRun plain = renderLesson("tutorial16_shadowmaps", "egl", "--size 1024x768 " + pose);
-    ASSERT_EQ(shown.exitCode, 0) << shown.output;
-    auto corner = [top](const ogl::Image& im) {
-        ogl::Image c;
-        c.width = 307;
-        c.height = 768 - top;
-        for (int y = top; y < 768; ++y)
-            for (int x = 0; x < 307; ++x) c.rgb.insert(c.rgb.end(), im.at(x, y), im.at(x, y) + 3);
-        return c;
-    };
-    EXPECT_TRUE(sameWithinGoldenTolerance(corner(window), corner(shown.image)));
-    EXPECT_FALSE(sameWithinGoldenTolerance(corner(window), corner(plain.image))) << "the click changed nothing";
-
-    // F1: the overlay goes, and with it the ui pass.
+    // F1: the overlay goes, and with it the ui pass; the whole picture is then headless's with the
+    // map in the bottom-left corner (the overlay, tall with lesson 16's knobs, covered most of it).
     ASSERT_TRUE(lesson.xdotool("key F1"));
     ASSERT_TRUE(lesson.waitFrames(8));
     std::string log = lesson.log();
@@ -438,6 +416,15 @@ TEST(WindowOverlay, AClickOnACheckboxChangesTheKnobAndTheImageAndF1HidesIt) {
     last = last.substr(0, last.find('\n'));
     EXPECT_NE(log.find(", ui "), std::string::npos) << "shown, it had a pass";
     EXPECT_EQ(last.find(" ui "), std::string::npos) << last;
+    ASSERT_TRUE(lesson.xdotool("key F12"));
+    ASSERT_TRUE(lesson.waitFor("wrote ")) << lesson.log();
+    ogl::Image window = load(lastWrote(lesson.log()));
+    LessonRun shown = renderLesson("tutorial16_shadowmaps", "egl", "--size 1024x768 --show-shadowmap " + pose);
+    LessonRun plain = renderLesson("tutorial16_shadowmaps", "egl", "--size 1024x768 " + pose);
+    ASSERT_EQ(shown.exitCode, 0) << shown.output;
+    ASSERT_EQ(plain.exitCode, 0) << plain.output;
+    EXPECT_TRUE(sameWithinGoldenTolerance(window, shown.image));
+    EXPECT_FALSE(sameWithinGoldenTolerance(window, plain.image)) << "the click changed nothing";
     ASSERT_TRUE(lesson.xdotool("key Escape"));
     EXPECT_EQ(lesson.waitExit(), 0) << lesson.log();
     EXPECT_EQ(lesson.log().find("GL error"), std::string::npos) << lesson.log();
