@@ -262,9 +262,10 @@ int main(int argc, char** argv) {
         // Fitted maps and several lights' maps are layers of one texture array.
         const bool layered = fitted || lightCount > 1;
         std::vector<glm::vec3> lightDirs;  // towards each light: the text's, then turned about y
-        for (int i = 0; i < lightCount; ++i)
-            lightDirs.push_back(glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(90.0f * float(i)), glm::vec3(0, 1, 0)) *
-                                          glm::vec4(lightInvDir, 0.0f)));
+        for (int i = 0; i < lightCount; ++i) {
+            glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f * float(i)), glm::vec3(0, 1, 0));
+            lightDirs.push_back(glm::vec3(turn * glm::vec4(lightInvDir, 0.0f)));
+        }
         const bool exponential = shadows && !simple && !point && filter == "esm";
         const std::string lookup = point && filter == "esm" ? "pcf" : filter;
         if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
@@ -350,7 +351,8 @@ int main(int argc, char** argv) {
             ogl::Defines defines = {{"SHADOWS", shadows}, {"SPOT_LIGHT", spot}};
             if (!simple) {
                 defines.push_back({"POINT_LIGHT", point});
-                defines.push_back({"FILTER", int(std::find(kFilters.begin(), kFilters.end(), lookup) - kFilters.begin())});
+                const int filterIndex = int(std::find(kFilters.begin(), kFilters.end(), lookup) - kFilters.begin());
+                defines.push_back({"FILTER", filterIndex});
                 defines.push_back({"BIAS", bias == "slope" ? 2 : bias == "fixed" ? 1 : 0});
                 defines.push_back({"EARLY_BAIL", app.knobOn("early-bail")});
                 defines.push_back({"CASCADES", shadows && layered ? (fitted ? cascades : 1) : 0});
@@ -371,7 +373,8 @@ int main(int argc, char** argv) {
             glUniform3f(glGetUniformLocation(programID, "LightInvDirection_worldspace"), lightInvDir.x, lightInvDir.y,
                         lightInvDir.z);
             glm::vec3 position = point ? lamp : lightPos;
-            glUniform3f(glGetUniformLocation(programID, "LightPosition_worldspace"), position.x, position.y, position.z);
+            glUniform3f(glGetUniformLocation(programID, "LightPosition_worldspace"), position.x, position.y,
+                        position.z);
             glUniform3f(glGetUniformLocation(programID, "LightColor"), 1, 1, 1);
             glUniform1f(glGetUniformLocation(programID, "LightPower"), 1.0f / float(lightCount));  // upstream's: 1
             if (lightCount > 1) {
@@ -462,8 +465,8 @@ int main(int argc, char** argv) {
             GLuint depth = layered ? cascadedMap.depthTextures : shadowMap.depthTexture;
             bool filtered = true;
             for (int i = 0; i < esm.layers && filtered; ++i)
-                filtered = esm.filter(esmFilters, quad_vertexbuffer, depth, layered, i, exponent, spot ? spotNear : 0.0f,
-                                      spot ? spotFar : 0.0f);
+                filtered = esm.filter(esmFilters, quad_vertexbuffer, depth, layered, i, exponent,
+                                      spot ? spotNear : 0.0f, spot ? spotFar : 0.0f);
             if (!filtered) {
                 app.fail("cannot build the shader program");
                 break;
