@@ -1,7 +1,8 @@
 // Tutorial 18: billboards and particles. `--variant billboards`: lesson 4's cube with a health bar
 // above it, in the text's four ways (--billboard). `--variant particles` (the default): a fountain
 // of instanced, sorted, blended particles; the container is in common/particles. Going further:
-// --scene yard stands the fountain on a floor beside two boxes, which --collide planes makes solid.
+// --scene yard stands the fountain on a floor beside two boxes, which --collide planes makes solid
+// and --soft on makes the particles fade into (soft_particles.cpp).
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "common/resources.hpp"
 #include "common/shader.hpp"
 #include "common/texture.hpp"
+#include "soft_particles.hpp"
 
 // The 4 corners of a billboard or particle, drawn as a GL_TRIANGLE_STRIP (the text's prose says
 // 6 vertices and two triangles; its data and draw call use these 4).
@@ -280,6 +282,7 @@ struct Particles {
     GLuint tight_vertex_buffer = 0;
     GLsizei tightCorners = 0;  // 0: no tight mesh, the quad is drawn
     Yard yard;                 // --scene yard, made when first asked for
+    SceneDepth sceneDepth;     // --soft on in the yard: the yard's depth in a texture
     GLuint CameraRight_worldspace_ID, CameraUp_worldspace_ID, ViewProjMatrixID, TextureID, ViewportHeightID;
 
     bool make(ogl::App& app) {
@@ -322,12 +325,13 @@ struct Particles {
     }
 
     // --animate: the program and texture for it (the atlas loaded when first asked for), with the
-    // texture filter of --texture-filter, and the age attribute on only when it is read.
-    bool pickAnimation(ogl::App& app, bool animate) {
+    // texture filter of --texture-filter, and the age attribute on only when it is read; --soft:
+    // the program that fades by the scene's depth.
+    bool pickProgram(ogl::App& app, bool animate, bool soft) {
         if (animate && !atlasTexture && !(atlasTexture = loadDDS("particle_atlas.DDS"))) return false;
         Texture = animate ? atlasTexture : particleTexture;
         if (!ogl::setTextureFilter(app, Texture)) return false;
-        programID = particleShaders.get({{"ANIMATE", animate}});
+        programID = particleShaders.get({{"ANIMATE", animate}, {"SOFT", soft}});
         if (!programID) return false;
         CameraRight_worldspace_ID = glGetUniformLocation(programID, "CameraRight_worldspace");
         CameraUp_worldspace_ID = glGetUniformLocation(programID, "CameraUp_worldspace");
@@ -349,8 +353,10 @@ struct Particles {
         ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
         const int MaxParticles = container.MaxParticles();
         const bool animate = app.knob("animate") == "on";
-        if (app.changed({"variant", "animate"}) && !pickAnimation(app, animate)) {
-            app.fail("cannot set up --animate " + app.knob("animate"));
+        const bool inYard = app.knob("scene") == "yard";
+        const bool soft = inYard && app.knob("soft") == "on";  // the fountain alone meets nothing
+        if (app.changed({"variant", "animate", "soft", "scene"}) && !pickProgram(app, animate, soft)) {
+            app.fail("cannot set up --animate " + app.knob("animate") + " --soft " + app.knob("soft"));
             return false;
         }
 
@@ -360,7 +366,6 @@ struct Particles {
         glm::mat4 ViewMatrix = getViewMatrix();
         glm::vec3 CameraPosition(glm::inverse(ViewMatrix)[3]);  // the text uses it without defining it
         glm::mat4 ViewProjectionMatrix = getProjectionMatrix() * ViewMatrix;
-        const bool inYard = app.knob("scene") == "yard";
         if (inYard) {
             if (!yard.programID && !yard.make()) {
                 app.fail("cannot build the yard's shader program");
@@ -368,6 +373,19 @@ struct Particles {
             }
             auto pass = app.pass("yard");
             yard.draw(ViewProjectionMatrix);
+        }
+        if (soft) {  // the yard's depth again, into a texture the particles read
+            auto pass = app.pass("particles.soft_depth");
+            std::string error = sceneDepth.ensure(app.width(), app.height());
+            if (!error.empty()) {
+                app.fail(error);
+                return false;
+            }
+            glBindFramebuffer(GL_FRAMEBUFFER, sceneDepth.framebuffer);
+            glViewport(0, 0, app.width(), app.height());
+            glClear(GL_DEPTH_BUFFER_BIT);
+            yard.draw(ViewProjectionMatrix);
+            glBindFramebuffer(GL_FRAMEBUFFER, app.screenFramebuffer());
         }
 
         // Nothing alive and nothing to spawn: no particle work at all.
@@ -428,6 +446,14 @@ struct Particles {
         glUniform3f(CameraUp_worldspace_ID, ViewMatrix[0][1], ViewMatrix[1][1], ViewMatrix[2][1]);
         glUniformMatrix4fv(ViewProjMatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
         glUniform1f(ViewportHeightID, float(app.height()));
+        if (soft) {
+            glActiveTexture(GL_TEXTURE1);
+            glBindTexture(GL_TEXTURE_2D, sceneDepth.depthTexture);
+            glActiveTexture(GL_TEXTURE0);
+            glUniform1i(glGetUniformLocation(programID, "sceneDepth"), 1);
+            glUniform2f(glGetUniformLocation(programID, "NearFar"), 0.1f, ogl::controls().farPlane);
+            glUniform1f(glGetUniformLocation(programID, "SoftDistance"), float(app.knobNumber("soft-distance")));
+        }
         // ParticlesCount instances of the 4-vertex strip: like that many glDrawArrays, but faster.
         if (tight) glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, tightCorners, ParticlesCount);
         else glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, ParticlesCount);
@@ -448,6 +474,7 @@ struct Particles {
         particleShaders.deleteAll();
         for (GLuint texture : {particleTexture, atlasTexture}) glDeleteTextures(1, &texture);
         yard.destroy();
+        sceneDepth.destroy();
         ParticlesContainer.reset();
     }
 };
@@ -481,6 +508,11 @@ int main(int argc, char** argv) {
                                     "boxes' faces, on the CPU)",
                                     {"none", "planes"}),
                   ogl::Knob::number("restitution", 0.5, "particles: the speed across a face kept at a bounce", 0, 1),
+                  ogl::Knob::choice("soft", "off",
+                                    "particles in the yard: on fades each one out where it comes within "
+                                    "--soft-distance of the floor or a box behind it (no hard line where it cuts in)",
+                                    {"off", "on"}),
+                  ogl::Knob::number("soft-distance", 0.5, "particles: --soft's fade, in metres", 0.01, 10),
                   ogl::cameraKnob(), ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 

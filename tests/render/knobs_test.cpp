@@ -102,7 +102,10 @@ INSTANTIATE_TEST_SUITE_P(
         LiveCase{"l18_max_particles", "tutorial18_particles", "max-particles", "1000", "--camera 0,-2,22,180,0"},
         LiveCase{"l18_sort", "tutorial18_particles", "sort", "none", "--max-particles 2000 --camera 0,0,5,180,0"},
         LiveCase{"l18_scene", "tutorial18_particles", "scene", "yard", ""},
-        LiveCase{"l18_animate", "tutorial18_particles", "animate", "on", "", false}),
+        LiveCase{"l18_animate", "tutorial18_particles", "animate", "on", "", false},
+        LiveCase{"l18_soft", "tutorial18_particles", "soft", "on",
+                 "--scene yard --collide planes --restitution 0 --gravity -60 --dt 0.2 --camera 0,-1.8,-13,180,-15",
+                 false}),
     [](const ::testing::TestParamInfo<LiveCase>& info) { return info.param.name; });
 
 TEST(LiveKnobs, ASetOfAnUnknownKnobOrABadValueIsRefusedAtTheStart) {

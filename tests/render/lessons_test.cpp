@@ -1,8 +1,13 @@
 // The lessons as programs: found files, bad flags, missing files, --gpu without a GPU.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 
+#include <glm/glm.hpp>
+
+#include "common/controls.hpp"
 #include "lesson_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -193,4 +198,65 @@ TEST(Lesson, ParticlesInTheYardStayAboveTheFloorOnlyWhenTheyCollide) {
     LessonRun inYard = runCommand(stats + " --scene yard --collide planes");
     EXPECT_FALSE(contains(fountain.output, "particles.collide")) << fountain.output;
     EXPECT_TRUE(contains(inYard.output, "particles.collide")) << inYard.output;
+}
+
+// Lesson 18's soft particles from first principles. With --restitution 0 the particles that fall
+// on the yard's floor stay on it, their centres in its plane: the floor cuts each in half. A hard
+// particle ends in a line there, at full alpha: a step in what the particles add to the picture
+// (the image less the yard without particles). A soft one has faded out by then. Measured on the
+// floor within 5 m of the camera (where particles are tens of pixels tall, so their texture's own
+// fall-off is gentle, and the fade's 0.5 m of depth spans more than a few rows) and away from the
+// boxes, between vertically adjacent pixels. The depth pass for it runs only with --soft on, in
+// the yard.
+TEST(Lesson, SoftParticlesMeetTheFloorWithoutAStep) {
+    const std::string camera = "0,-1.8,-13,180,-15";
+    const std::string yard = "--scene yard --collide planes --restitution 0 --rate 300 --gravity -20 --frames 300 "
+                             "--camera " + camera;
+    LessonRun hard = renderLesson("tutorial18_particles", "egl", yard);
+    LessonRun soft = renderLesson("tutorial18_particles", "egl", yard + " --soft on");
+    LessonRun empty = renderLesson("tutorial18_particles", "egl", yard + " --rate 0");
+    for (const LessonRun* r : {&hard, &soft, &empty}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    const ogl::Image& e = empty.image;
+    // The first row of the near floor: where the floor 5 m ahead is on screen.
+    ogl::Controls c;
+    ASSERT_TRUE(c.setPose(camera));
+    ogl::InputState in;
+    in.width = e.width, in.height = e.height;
+    c.update(in);
+    glm::vec4 clip = c.projectionMatrix() * c.viewMatrix() * glm::vec4(0, -3, -18.0f, 1);
+    const int top = int((1 - clip.y / clip.w) * 0.5f * float(e.height));
+    ASSERT_GT(top, e.height / 4);
+    ASSERT_LT(top, e.height / 2);
+    const uint8_t* floor = e.at(e.width / 2, e.height - 10);
+    auto isFloor = [&](int x, int y) {  // the floor's colour all around: no box or edge near
+        for (int dy = -3; dy <= 3; ++dy)
+            for (int dx = -3; dx <= 3; ++dx) {
+                int px = std::clamp(x + dx, 0, e.width - 1), py = std::clamp(y + dy, 0, e.height - 1);
+                for (int k = 0; k < 3; ++k)
+                    if (std::abs(int(e.at(px, py)[k]) - int(floor[k])) > 1) return false;
+            }
+        return true;
+    };
+    auto maxStep = [&](const ogl::Image& img) {
+        auto added = [&](int x, int y) {
+            int d = 0;
+            for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(img.at(x, y)[k]) - int(e.at(x, y)[k])));
+            return d;
+        };
+        int step = 0;
+        for (int y = top; y + 1 < e.height; ++y)
+            for (int x = 0; x < e.width; ++x)
+                if (isFloor(x, y) && isFloor(x, y + 1)) step = std::max(step, std::abs(added(x, y + 1) - added(x, y)));
+        return step;
+    };
+    EXPECT_GT(maxStep(hard.image), 30) << "the floor cuts the hard particles in a line";
+    EXPECT_LE(maxStep(soft.image), 8) << "soft particles fade out before the floor";
+
+    const std::string stats = lessonPath("tutorial18_particles") + " --backend egl --size 64x64 --stats --frames 3";
+    LessonRun fountain = runCommand(stats + " --soft on");  // the fountain's scene: nothing to meet
+    LessonRun inYard = runCommand(stats + " --scene yard --soft on");
+    LessonRun hardYard = runCommand(stats + " --scene yard");
+    EXPECT_FALSE(contains(fountain.output, "particles.soft_depth")) << fountain.output;
+    EXPECT_TRUE(contains(inYard.output, "particles.soft_depth")) << inYard.output;
+    EXPECT_FALSE(contains(hardYard.output, "particles.soft_depth")) << hardYard.output;
 }
