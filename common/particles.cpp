@@ -112,6 +112,7 @@ ParticleSystem::ParticleSystem(const ParticleSettings& settings)
       color_(4 * ParticlesContainer_.size()),
       rate_(saneRate(settings.rate)),
       gravity_(settings.gravity),
+      sources_(settings.sources),
       rng_(settings.seed) {
     order_.reserve(ParticlesContainer_.size());
 }
@@ -160,7 +161,16 @@ void ParticleSystem::spawn(int n) {
             break;
         }
         ++stats_.slotsInspected;  // the first free slot is always the one after the live ones
-        ParticlesContainer_[size_t(count_++)] = newParticle(rng_);
+        Particle& p = ParticlesContainer_[size_t(count_++)] = newParticle(rng_);
+        if (!sources_.empty()) {  // the next system's turn: its place, its tint
+            const ParticleSource& source = sources_[nextSource_];
+            nextSource_ = (nextSource_ + 1) % sources_.size();
+            p.pos = source.emitter;
+            auto tinted = [](unsigned char c, float t) {
+                return static_cast<unsigned char>(std::clamp(float(c) * t, 0.0f, 255.0f));
+            };
+            p.r = tinted(p.r, source.tint.r), p.g = tinted(p.g, source.tint.g), p.b = tinted(p.b, source.tint.b);
+        }
         ++stats_.spawned;
     }
     orderValid_ = false;

@@ -58,7 +58,17 @@ const glm::vec3 kParticleEmitter(0.0f, 0.0f, -20.0f);
 // uniform helpers (std::uniform_*_distribution differs between standard libraries).
 Particle newParticle(std::mt19937& rng);
 
+// Lesson 18's going further, several particle systems: a fountain of its own, somewhere else, its
+// particles' random colours times its tint.
+struct ParticleSource {
+    glm::vec3 emitter = kParticleEmitter;
+    glm::vec3 tint = glm::vec3(1.0f);
+};
+
 struct ParticleSettings {
+    // Where new particles come from, in turn (one container for several systems: --container
+    // shared); empty: the text's one emitter, untinted.
+    std::vector<ParticleSource> sources;
     int maxParticles = 100000;
     double rate = 10000.0;   // new particles per second
     float gravity = -9.81f;  // along y, m/s² (particles fall with half of it, see above)
@@ -171,6 +181,8 @@ private:
     double rate_, carry_ = 0.0;
     float gravity_;
     glm::vec3 lastCamera_ = glm::vec3(0.0f);  // step()'s, for the distances collide() changes
+    std::vector<ParticleSource> sources_;
+    size_t nextSource_ = 0;
     std::mt19937 rng_;
     ParticleStats stats_;
 };

@@ -2,7 +2,8 @@
 // above it, in the text's four ways (--billboard). `--variant particles` (the default): a fountain
 // of instanced, sorted, blended particles; the container is in common/particles. Going further:
 // --scene yard stands the fountain on a floor beside two boxes, which --collide planes makes solid
-// and --soft on makes the particles fade into (soft_particles.cpp).
+// and --soft on makes the particles fade into (soft_particles.cpp); --systems N fountains share one
+// container (sorted together) or have one each (sorted alone: --container separate).
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -272,7 +273,8 @@ static const GLfloat g_particle_quad_data[] = {
 
 // The second half: the fountain.
 struct Particles {
-    std::unique_ptr<ogl::ParticleSystem> ParticlesContainer;
+    // The text's one container; --systems N --container separate: one a fountain.
+    std::vector<std::unique_ptr<ogl::ParticleSystem>> ParticlesContainers;
     // The shaders compiled with or without the atlas's frames (ANIMATE, see Particle.vertexshader);
     // Texture is the one drawn: particle.DDS, or with --animate on particle_atlas.DDS.
     ogl::ShaderVariants particleShaders{"Particle.vertexshader", "Particle.fragmentshader"};
@@ -285,13 +287,34 @@ struct Particles {
     SceneDepth sceneDepth;     // --soft on in the yard: the yard's depth in a texture
     GLuint CameraRight_worldspace_ID, CameraUp_worldspace_ID, ViewProjMatrixID, TextureID, ViewportHeightID;
 
+    // --systems: N fountains side by side and one behind the other, so that their clouds overlap,
+    // each tinted (the systems differ by colour: they share the one particle texture); sharing one
+    // container (its sources taken in turn) or one each, each with 1/N of the size and the rate.
+    void makeContainers(ogl::App& app) {
+        static const glm::vec3 tints[4] = {{1.0f, 0.55f, 0.45f}, {0.45f, 0.65f, 1.0f}, {0.55f, 1.0f, 0.5f},
+                                           {1.0f, 0.9f, 0.4f}};
+        const int systems = int(app.knobNumber("systems"));
+        const bool separate = systems > 1 && app.knob("container") == "separate";
+        std::vector<ogl::ParticleSource> sources;
+        for (int i = 0; i < systems && systems > 1; ++i)
+            sources.push_back({ogl::kParticleEmitter + glm::vec3(2.0f * (float(i) - float(systems - 1) / 2), 0.0f,
+                                                                 -2.5f * float(i)),
+                               tints[i]});
+        ParticlesContainers.clear();
+        for (int i = 0; i < (separate ? systems : 1); ++i) {
+            ogl::ParticleSettings settings;
+            settings.maxParticles = std::max(1, int(app.knobNumber("max-particles")) / (separate ? systems : 1));
+            settings.rate = app.knobNumber("rate") / (separate ? systems : 1);
+            settings.gravity = float(app.knobNumber("gravity"));
+            settings.seed = app.seed() + uint32_t(i);
+            if (separate) settings.sources = {sources[size_t(i)]};
+            else settings.sources = sources;
+            ParticlesContainers.push_back(std::make_unique<ogl::ParticleSystem>(settings));
+        }
+    }
+
     bool make(ogl::App& app) {
-        ogl::ParticleSettings settings;
-        settings.maxParticles = int(app.knobNumber("max-particles"));
-        settings.rate = app.knobNumber("rate");
-        settings.gravity = float(app.knobNumber("gravity"));
-        settings.seed = app.seed();
-        ParticlesContainer = std::make_unique<ogl::ParticleSystem>(settings);
+        makeContainers(app);
 
         Texture = particleTexture = loadDDS("particle.DDS");
         if (!Texture) return false;
@@ -344,14 +367,18 @@ struct Particles {
     }
 
     bool draw(ogl::App& app) {  // false: it could not (said why)
-        ogl::ParticleSystem& container = *ParticlesContainer;
+        if (app.changed({"systems", "container"}) && !app.changed("variant")) makeContainers(app);
         // The cheap knobs, each frame; a new size keeps the particles alive.
-        if (app.changed("max-particles")) container.resize(int(app.knobNumber("max-particles")));
-        container.setRate(app.knobNumber("rate"));
-        container.setGravity(float(app.knobNumber("gravity")));
+        const int containers = int(ParticlesContainers.size());
+        int MaxParticles = 0, ParticlesCount = 0;
+        for (auto& container : ParticlesContainers) {
+            if (app.changed("max-particles")) container->resize(std::max(1, int(app.knobNumber("max-particles")) / containers));
+            container->setRate(app.knobNumber("rate") / containers);
+            container->setGravity(float(app.knobNumber("gravity")));
+            MaxParticles += container->MaxParticles();
+        }
         ogl::ParticleSort sort = ogl::ParticleSort::Fast;
         ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
-        const int MaxParticles = container.MaxParticles();
         const bool animate = app.knob("animate") == "on";
         const bool inYard = app.knob("scene") == "yard";
         const bool soft = inYard && app.knob("soft") == "on";  // the fountain alone meets nothing
@@ -389,38 +416,57 @@ struct Particles {
         }
 
         // Nothing alive and nothing to spawn: no particle work at all.
-        if (container.ParticlesCount() == 0 && container.rate() == 0) return true;
+        bool idle = true;
+        for (auto& container : ParticlesContainers) idle = idle && container->ParticlesCount() == 0 && container->rate() == 0;
+        if (idle) return true;
         {
             auto pass = app.pass("particles.sim");
-            container.simulate(delta, CameraPosition);
+            for (auto& container : ParticlesContainers) container->simulate(delta, CameraPosition);
         }
         // Only the yard has something to hit: the fountain's scene runs no collision pass at all.
         if (inYard && app.knob("collide") == "planes") {
             auto pass = app.pass("particles.collide");
-            container.collide(delta, kYardBoxes, float(app.knobNumber("restitution")));
+            for (auto& container : ParticlesContainers)
+                container->collide(delta, kYardBoxes, float(app.knobNumber("restitution")));
         }
-        int ParticlesCount = container.ParticlesCount();
+        for (auto& container : ParticlesContainers) ParticlesCount += container->ParticlesCount();
         if (ParticlesCount == 0) return true;
         if (sort != ogl::ParticleSort::None) {  // far to near, before the upload: this frame's order
+            // Each container alone: with one a system, a far particle of a system drawn later
+            // still covers a near one drawn earlier (the text's warning).
             auto pass = app.pass("particles.sort");
-            container.sort(sort);
+            for (auto& container : ParticlesContainers) container->sort(sort);
         }
         {
             auto pass = app.pass("particles.upload");
-            container.fillBuffers(animate);  // the ages too, where the atlas's frames are picked by them
             // Buffer orphaning: a fresh store each frame, so the driver need not wait for the GPU
             // to finish drawing the last one (http://www.opengl.org/wiki/Buffer_Object_Streaming).
             glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
             glBufferData(GL_ARRAY_BUFFER, MaxParticles * 4 * sizeof(GLfloat), NULL, GL_STREAM_DRAW);
-            glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLfloat) * 4,
-                            container.g_particule_position_size_data());
             glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
             glBufferData(GL_ARRAY_BUFFER, MaxParticles * 4 * sizeof(GLubyte), NULL, GL_STREAM_DRAW);
-            glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLubyte) * 4, container.g_particule_color_data());
             if (animate) {
                 glBindBuffer(GL_ARRAY_BUFFER, particles_age_buffer);
                 glBufferData(GL_ARRAY_BUFFER, MaxParticles * sizeof(GLfloat), NULL, GL_STREAM_DRAW);
-                glBufferSubData(GL_ARRAY_BUFFER, 0, ParticlesCount * sizeof(GLfloat), container.g_particule_age_data());
+            }
+            // The containers one after another (one, but for --container separate).
+            GLintptr first = 0;
+            for (auto& c : ParticlesContainers) {
+                ogl::ParticleSystem& container = *c;
+                const GLsizeiptr n = container.ParticlesCount();
+                container.fillBuffers(animate);  // the ages too, where the atlas's frames are picked by them
+                glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
+                glBufferSubData(GL_ARRAY_BUFFER, first * 4 * GLintptr(sizeof(GLfloat)), n * sizeof(GLfloat) * 4,
+                                container.g_particule_position_size_data());
+                glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
+                glBufferSubData(GL_ARRAY_BUFFER, first * 4 * GLintptr(sizeof(GLubyte)), n * sizeof(GLubyte) * 4,
+                                container.g_particule_color_data());
+                if (animate) {
+                    glBindBuffer(GL_ARRAY_BUFFER, particles_age_buffer);
+                    glBufferSubData(GL_ARRAY_BUFFER, first * GLintptr(sizeof(GLfloat)), n * sizeof(GLfloat),
+                                    container.g_particule_age_data());
+                }
+                first += n;
             }
         }
         auto pass = app.fragmentCountingPass("particles.draw");  // its fragments are its cost
@@ -455,8 +501,22 @@ struct Particles {
             glUniform1f(glGetUniformLocation(programID, "SoftDistance"), float(app.knobNumber("soft-distance")));
         }
         // ParticlesCount instances of the 4-vertex strip: like that many glDrawArrays, but faster.
-        if (tight) glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, tightCorners, ParticlesCount);
-        else glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, ParticlesCount);
+        // With one container a system, one draw each, its instances where its upload put them.
+        GLintptr first = 0;
+        for (auto& container : ParticlesContainers) {
+            const GLsizei n = container->ParticlesCount();
+            if (containers > 1) {
+                glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
+                glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)(first * 4 * GLintptr(sizeof(GLfloat))));
+                glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
+                glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)(first * 4 * GLintptr(sizeof(GLubyte))));
+                glBindBuffer(GL_ARRAY_BUFFER, particles_age_buffer);
+                glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, (void*)(first * GLintptr(sizeof(GLfloat))));
+            }
+            if (n > 0 && tight) glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, tightCorners, n);
+            else if (n > 0) glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, n);
+            first += n;
+        }
         glDepthMask(GL_TRUE);  // glClear writes depth only through the mask
         glEnable(GL_DEPTH_TEST);
         glDisable(GL_BLEND);
@@ -475,7 +535,7 @@ struct Particles {
         for (GLuint texture : {particleTexture, atlasTexture}) glDeleteTextures(1, &texture);
         yard.destroy();
         sceneDepth.destroy();
-        ParticlesContainer.reset();
+        ParticlesContainers.clear();
     }
 };
 
@@ -508,6 +568,14 @@ int main(int argc, char** argv) {
                                     "boxes' faces, on the CPU)",
                                     {"none", "planes"}),
                   ogl::Knob::number("restitution", 0.5, "particles: the speed across a face kept at a bounce", 0, 1),
+                  ogl::Knob::integer("systems", 1, "particles: that many fountains, tinted, side by side and one "
+                                                   "behind the other (2..4)",
+                                     1, 4),
+                  ogl::Knob::choice("container", "shared",
+                                    "particles with --systems: one container for all, sorted together; or separate, "
+                                    "one each, sorted alone and drawn one system after another (where their clouds "
+                                    "overlap, a far particle drawn later covers a near one)",
+                                    {"shared", "separate"}),
                   ogl::Knob::choice("soft", "off",
                                     "particles in the yard: on fades each one out where it comes within "
                                     "--soft-distance of the floor or a box behind it (no hard line where it cuts in)",

@@ -260,3 +260,29 @@ TEST(Lesson, SoftParticlesMeetTheFloorWithoutAStep) {
     EXPECT_TRUE(contains(inYard.output, "particles.soft_depth")) << inYard.output;
     EXPECT_FALSE(contains(hardYard.output, "particles.soft_depth")) << hardYard.output;
 }
+
+// --systems 2: the first fountain (tinted red) stands nearer the camera than the second (blue),
+// and their clouds overlap on screen. Sorted together (--container shared) the near red particles
+// are drawn last, over the blue ones; sorted alone and drawn one system after the other
+// (separate), the far blue system comes last and covers the near red one: the picture is bluer.
+TEST(Lesson, SeparateSystemsDrawTheFarOneOverTheNearOne) {
+    const std::string flags = "--systems 2 --rate 3000 --frames 200 --camera 3,3,-6,190,6";
+    LessonRun shared = renderLesson("tutorial18_particles", "egl", flags);
+    LessonRun separate = renderLesson("tutorial18_particles", "egl", flags + " --container separate");
+    LessonRun alone = renderLesson("tutorial18_particles", "egl", "--rate 3000 --frames 200 --camera 3,3,-6,190,6");
+    for (const LessonRun* r : {&shared, &separate, &alone}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    // Where the two pictures differ (the clouds' overlap), mean red minus mean blue of each.
+    double shared_ = 0, separate_ = 0;
+    size_t differ = 0;
+    for (size_t i = 0; i < shared.image.rgb.size(); i += 3) {
+        const uint8_t *a = &shared.image.rgb[i], *b = &separate.image.rgb[i];
+        bool differs = false;
+        for (int k = 0; k < 3; ++k) differs = differs || std::abs(int(a[k]) - int(b[k])) > 8;
+        if (!differs) continue;
+        ++differ;
+        shared_ += double(a[0]) - double(a[2]), separate_ += double(b[0]) - double(b[2]);
+    }
+    ASSERT_GT(differ, shared.image.rgb.size() / 3 / 10) << "the clouds overlap over a tenth of the picture";
+    EXPECT_GT(shared_ / double(differ), separate_ / double(differ) + 2.5) << "the near red system on top";
+    EXPECT_GT(ogl::compareImages(alone.image, shared.image, 8).failFraction(), 0.2) << "two systems, not one";
+}

@@ -446,3 +446,28 @@ TEST(ParticleCollisions, NothingMovesWithAZeroStepOrWithoutColliders) {
     EXPECT_EQ(system.collide(kDt, {}, 0.5f), 0);
     for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(system.container()[i].pos, before[i].pos);
 }
+
+// --systems N --container shared: one container, its sources taken in turn: new particle k comes
+// from source k mod N, at its emitter, its random colour times the source's tint.
+TEST(ParticleSources, NewParticlesComeFromEachSourceInTurnTintedByIt) {
+    ogl::ParticleSettings settings;
+    settings.maxParticles = 100;
+    settings.seed = 7;
+    settings.sources = {{glm::vec3(1, 2, 3), glm::vec3(1.0f, 0.5f, 0.0f)}, {glm::vec3(-4, 0, -9), glm::vec3(1.0f)}};
+    ogl::ParticleSystem tinted(settings);
+    settings.sources.clear();
+    ogl::ParticleSystem plain(settings);  // the same random draws, untinted at the text's emitter
+    tinted.spawn(6);
+    plain.spawn(6);
+    for (int k = 0; k < 6; ++k) {
+        const ogl::Particle& t = tinted.container()[size_t(k)];
+        const ogl::Particle& p = plain.container()[size_t(k)];
+        EXPECT_EQ(p.pos, ogl::kParticleEmitter);
+        EXPECT_EQ(t.pos, k % 2 == 0 ? glm::vec3(1, 2, 3) : glm::vec3(-4, 0, -9)) << k;
+        EXPECT_EQ(t.speed, p.speed) << k;
+        EXPECT_EQ(t.r, p.r) << k;
+        EXPECT_EQ(t.g, k % 2 == 0 ? (unsigned char)(float(p.g) * 0.5f) : p.g) << k;
+        EXPECT_EQ(t.b, k % 2 == 0 ? 0 : p.b) << k;
+        EXPECT_EQ(t.a, p.a) << k;
+    }
+}
