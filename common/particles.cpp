@@ -110,14 +110,29 @@ ParticleSystem::ParticleSystem(const ParticleSettings& settings)
     : ParticlesContainer_(size_t(std::max(settings.maxParticles, 0))),
       positionSize_(4 * ParticlesContainer_.size()),
       color_(4 * ParticlesContainer_.size()),
-      rate_(saneRate(settings.rate)),
-      gravity_(settings.gravity),
-      sources_(settings.sources),
-      rng_(settings.seed) {
+      spawner_(settings),
+      gravity_(settings.gravity) {
     order_.reserve(ParticlesContainer_.size());
 }
 
-void ParticleSystem::setRate(double rate) { rate_ = saneRate(rate); }
+ParticleSpawner::ParticleSpawner(const ParticleSettings& settings)
+    : rate_(saneRate(settings.rate)), sources_(settings.sources), rng_(settings.seed) {}
+
+void ParticleSpawner::setRate(double rate) { rate_ = saneRate(rate); }
+
+Particle ParticleSpawner::next() {
+    Particle p = newParticle(rng_);
+    if (!sources_.empty()) {  // the next system's turn: its place, its tint
+        const ParticleSource& source = sources_[nextSource_];
+        nextSource_ = (nextSource_ + 1) % sources_.size();
+        p.pos = source.emitter;
+        auto tinted = [](unsigned char c, float t) {
+            return static_cast<unsigned char>(std::clamp(float(c) * t, 0.0f, 255.0f));
+        };
+        p.r = tinted(p.r, source.tint.r), p.g = tinted(p.g, source.tint.g), p.b = tinted(p.b, source.tint.b);
+    }
+    return p;
+}
 
 void ParticleSystem::resize(int maxParticles) {
     size_t size = size_t(std::max(maxParticles, 0));
@@ -131,7 +146,7 @@ void ParticleSystem::resize(int maxParticles) {
     orderValid_ = false;
 }
 
-int ParticleSystem::emit(double dt) {
+int ParticleSpawner::due(double dt) {
     // A step that is not > 0 (0, negative, NaN) spawns nothing; past a second the cap below
     // applies anyway, and infinity stays out of the sum.
     carry_ += rate_ * (dt > 0 ? std::min(dt, 1.0) : 0.0);
@@ -148,7 +163,11 @@ int ParticleSystem::emit(double dt) {
     } else {
         carry_ -= due;
     }
-    int n = int(due);
+    return int(due);
+}
+
+int ParticleSystem::emit(double dt) {
+    int n = spawner_.due(dt);
     spawn(n);
     return n;
 }
@@ -161,16 +180,7 @@ void ParticleSystem::spawn(int n) {
             break;
         }
         ++stats_.slotsInspected;  // the first free slot is always the one after the live ones
-        Particle& p = ParticlesContainer_[size_t(count_++)] = newParticle(rng_);
-        if (!sources_.empty()) {  // the next system's turn: its place, its tint
-            const ParticleSource& source = sources_[nextSource_];
-            nextSource_ = (nextSource_ + 1) % sources_.size();
-            p.pos = source.emitter;
-            auto tinted = [](unsigned char c, float t) {
-                return static_cast<unsigned char>(std::clamp(float(c) * t, 0.0f, 255.0f));
-            };
-            p.r = tinted(p.r, source.tint.r), p.g = tinted(p.g, source.tint.g), p.b = tinted(p.b, source.tint.b);
-        }
+        ParticlesContainer_[size_t(count_++)] = spawner_.next();
         ++stats_.spawned;
     }
     orderValid_ = false;

@@ -113,6 +113,25 @@ struct ParticleStats {
     uint64_t bounces = 0;         // collisions resolved by collide()
 };
 
+// How ParticleSystem spawns: how many a frame's dt is due (the fraction carried, at most 16 ms
+// worth), and each new particle (the random draws in order, the sources in turn). Its own class so
+// that a container elsewhere (the GPU's: particles_gpu.hpp) spawns exactly the same particles.
+class ParticleSpawner {
+public:
+    explicit ParticleSpawner(const ParticleSettings& settings);
+    // rate × dt plus the carried fraction, at most ceil(rate × kParticleSpawnStep).
+    int due(double dt);
+    Particle next();
+    void setRate(double rate);
+    double rate() const { return rate_; }
+
+private:
+    double rate_, carry_ = 0.0;
+    std::vector<ParticleSource> sources_;
+    size_t nextSource_ = 0;
+    std::mt19937 rng_;
+};
+
 class ParticleSystem {
 public:
     explicit ParticleSystem(const ParticleSettings& settings);
@@ -148,14 +167,14 @@ public:
 
     // Changes while it runs (--set, the overlay): rate and gravity apply from the next frame;
     // a new size keeps the live particles, the oldest first, as many as fit.
-    void setRate(double rate);
+    void setRate(double rate) { spawner_.setRate(rate); }
     void setGravity(float gravity) { gravity_ = gravity; }
     void resize(int maxParticles);
 
     int ParticlesCount() const { return count_; }
     int MaxParticles() const { return int(ParticlesContainer_.size()); }
     int freeCount() const { return MaxParticles() - count_; }
-    double rate() const { return rate_; }
+    double rate() const { return spawner_.rate(); }
     const ParticleStats& stats() const { return stats_; }
     // The container: slots [0, ParticlesCount()) are the live particles in storage order.
     const std::vector<Particle>& container() const { return ParticlesContainer_; }
@@ -178,12 +197,9 @@ private:
     std::vector<float> positionSize_;
     std::vector<unsigned char> color_;
     std::vector<float> age_;
-    double rate_, carry_ = 0.0;
+    ParticleSpawner spawner_;
     float gravity_;
     glm::vec3 lastCamera_ = glm::vec3(0.0f);  // step()'s, for the distances collide() changes
-    std::vector<ParticleSource> sources_;
-    size_t nextSource_ = 0;
-    std::mt19937 rng_;
     ParticleStats stats_;
 };
 

@@ -178,3 +178,29 @@ GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path,
     }
     return ProgramID;
 }
+
+GLuint LoadTransformFeedbackShader(const char* vertex_file_path, const std::vector<const char*>& varyings) {
+    GLuint VertexShaderID = glCreateShader(GL_VERTEX_SHADER);
+    if (!compileFile(VertexShaderID, vertex_file_path, ogl::Defines())) {
+        glDeleteShader(VertexShaderID);
+        return 0;
+    }
+    std::printf("Linking program\n");
+    GLuint ProgramID = glCreateProgram();
+    glAttachShader(ProgramID, VertexShaderID);
+    // Before linking: the link decides where each captured output goes.
+    glTransformFeedbackVaryings(ProgramID, GLsizei(varyings.size()), varyings.data(), GL_INTERLEAVED_ATTRIBS);
+    glLinkProgram(ProgramID);
+    GLint result = GL_FALSE;
+    glGetProgramiv(ProgramID, GL_LINK_STATUS, &result);
+    std::string log = infoLog(ProgramID, true);
+    glDetachShader(ProgramID, VertexShaderID);
+    glDeleteShader(VertexShaderID);
+    if (result != GL_TRUE) {
+        std::fprintf(stderr, "%s: does not link\n%s", vertex_file_path,
+                     ogl::annotateShaderLog(vertex_file_path, log.empty() ? "no log from the driver" : log).c_str());
+        glDeleteProgram(ProgramID);
+        return 0;
+    }
+    return ProgramID;
+}

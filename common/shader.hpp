@@ -22,6 +22,11 @@ GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path)
 // keeps the driver's line numbers those of the files).
 GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path, const ogl::Defines& defines);
 
+// A program of one vertex shader whose outputs `varyings` are captured by transform feedback,
+// interleaved into one buffer (no fragment shader: it runs with GL_RASTERIZER_DISCARD). 0 after
+// printing why, as LoadShaders.
+GLuint LoadTransformFeedbackShader(const char* vertex_file_path, const std::vector<const char*>& varyings);
+
 namespace ogl {
 // Turns a driver's info log into lines that start with `file:line:` where the driver names a
 // line (Mesa "0:12(5): error", NVIDIA "0(12) : error", "ERROR: 0:12: ..."), `file:` otherwise.

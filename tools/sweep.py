@@ -308,15 +308,19 @@ class Sweep:
         fill, timed = self.a.particle_warmup, self.a.particle_frames
         for n in self.a.particle_counts:
             ref_png = None
-            for s in ("std", "fast", "none"):
+            # gpu: --sim gpu, transform feedback, unsorted and additive: against the sorted CPU fountain.
+            for s in ("std", "fast", "none", "gpu"):
                 png = os.path.join(self.img, f"l18-{n}-{s}.png")
-                b = self.render(L, ["--max-particles", str(n), "--rate", str(int(1.25 * n)), "--dt", "0.1",
-                                    "--sort", s], png, fill + timed, fill)
+                flags = ["--sim", "gpu"] if s == "gpu" else ["--sort", s]
+                b = self.render(L, ["--max-particles", str(n), "--rate", str(int(1.25 * n)), "--dt", "0.1"] + flags,
+                                png, fill + timed, fill)
                 ref_png = ref_png or png
                 sort_ms = b["passes"].get("particles.sort", {}).get("cpu_ms", 0.0)
+                sim = "sim_gpu" if s == "gpu" else "sim"
+                sim_ms = b["passes"].get(f"particles.{sim}", {}).get("cpu_ms", 0.0)
                 self.record(f"particle sort ({n // 1000}k)", L, f"{n} {s}", f"{n} std", png, ref_png, b,
-                            notes=f"sort cpu {sort_ms:.3f} ms",
-                            progress=f"lesson18 {n // 1000}k live sort {s} (sort {sort_ms:.2f} ms)")
+                            notes=f"sort cpu {sort_ms:.3f} ms, {sim} cpu {sim_ms:.3f} ms",
+                            progress=f"lesson18 {n // 1000}k live {s} (sort {sort_ms:.2f} ms, {sim} {sim_ms:.2f} ms)")
 
     def lightmap(self):
         L, cam = "tutorial15_lightmaps", "2.5,0.8,5,-165,-12"
@@ -439,10 +443,8 @@ def plot(rows, path, meta):
     panel(axes[1][0], "texture filter, lessons 5, 6, 13, 18 (ref: 4x SSAA anisotropic)",
           [(k.split("(")[1].rstrip(")"), pts(lambda r, k=k: r["knob"] == k)) for k in knobs
            if k.startswith("texture filter")])
-    panel(axes[1][1], "lesson 18 particle sort (ref: std at the same live count)",
-          [(k, pts(lambda r, k=k: r["knob"] == k,
-                   lambda r: r["setting"].split()[1] + " " + r["notes"].replace(" cpu", "")
-                   .replace("sort 0.000 ms", "").replace("sort ", "sort=")))
+    panel(axes[1][1], "lesson 18 particle sort, and --sim gpu (ref: std at the same live count)",
+          [(k, pts(lambda r, k=k: r["knob"] == k, lambda r: r["setting"].split()[1]))
            for k in knobs if k.startswith("particle")])
     panel(axes[1][2], "lesson 15 lightmap samples (ref: most samples)",
           [("samples", pts(lambda r: r["knob"] == "lightmap samples"))],
@@ -506,7 +508,8 @@ def main():
     ap.add_argument("--cheap-warmup", type=int, default=10)
     ap.add_argument("--particle-warmup", type=int, default=60, help="fill frames before the timed ones")
     ap.add_argument("--particle-frames", type=int, default=30, help="timed particle frames")
-    ap.add_argument("--particle-counts", type=lambda s: [int(v) for v in s.split(",")], default=[1000, 10000, 100000])
+    ap.add_argument("--particle-counts", type=lambda s: [int(v) for v in s.split(",")],
+                    default=[10000, 100000, 1000000])
     ap.add_argument("--lightmap-size", type=int, default=1024)
     ap.add_argument("--lightmap-samples", type=lambda s: [int(v) for v in s.split(",")],
                     default=[4, 8, 16, 32, 64, 128, 256])

@@ -3,7 +3,8 @@
 // of instanced, sorted, blended particles; the container is in common/particles. Going further:
 // --scene yard stands the fountain on a floor beside two boxes, which --collide planes makes solid
 // and --soft on makes the particles fade into (soft_particles.cpp); --systems N fountains share one
-// container (sorted together) or have one each (sorted alone: --container separate).
+// container (sorted together) or have one each (sorted alone: --container separate); --sim gpu
+// moves the simulation to the GPU (common/particles_gpu).
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include "common/controls.hpp"
 #include "common/cube.hpp"
 #include "common/particles.hpp"
+#include "common/particles_gpu.hpp"
 #include "common/resources.hpp"
 #include "common/shader.hpp"
 #include "common/texture.hpp"
@@ -275,6 +277,7 @@ static const GLfloat g_particle_quad_data[] = {
 struct Particles {
     // The text's one container; --systems N --container separate: one a fountain.
     std::vector<std::unique_ptr<ogl::ParticleSystem>> ParticlesContainers;
+    ogl::GpuParticleSystem gpuContainer;  // --sim gpu: the container on the GPU instead
     // The shaders compiled with or without the atlas's frames (ANIMATE, see Particle.vertexshader);
     // Texture is the one drawn: particle.DDS, or with --animate on particle_atlas.DDS.
     ogl::ShaderVariants particleShaders{"Particle.vertexshader", "Particle.fragmentshader"};
@@ -290,16 +293,22 @@ struct Particles {
     // --systems: N fountains side by side and one behind the other, so that their clouds overlap,
     // each tinted (the systems differ by colour: they share the one particle texture); sharing one
     // container (its sources taken in turn) or one each, each with 1/N of the size and the rate.
-    void makeContainers(ogl::App& app) {
+    static std::vector<ogl::ParticleSource> systemSources(ogl::App& app) {
         static const glm::vec3 tints[4] = {{1.0f, 0.55f, 0.45f}, {0.45f, 0.65f, 1.0f}, {0.55f, 1.0f, 0.5f},
                                            {1.0f, 0.9f, 0.4f}};
         const int systems = int(app.knobNumber("systems"));
-        const bool separate = systems > 1 && app.knob("container") == "separate";
         std::vector<ogl::ParticleSource> sources;
         for (int i = 0; i < systems && systems > 1; ++i)
             sources.push_back({ogl::kParticleEmitter + glm::vec3(2.0f * (float(i) - float(systems - 1) / 2), 0.0f,
                                                                  -2.5f * float(i)),
                                tints[i]});
+        return sources;
+    }
+
+    void makeContainers(ogl::App& app) {
+        const int systems = int(app.knobNumber("systems"));
+        const bool separate = systems > 1 && app.knob("container") == "separate";
+        std::vector<ogl::ParticleSource> sources = systemSources(app);
         ParticlesContainers.clear();
         for (int i = 0; i < (separate ? systems : 1); ++i) {
             ogl::ParticleSettings settings;
@@ -366,8 +375,30 @@ struct Particles {
         return true;
     }
 
+    // --sim gpu: the container on the GPU, every system in it (their sources taken in turn).
+    bool makeGpuContainer(ogl::App& app) {
+        ParticlesContainers.clear();
+        ogl::ParticleSettings settings;
+        settings.maxParticles = int(app.knobNumber("max-particles"));
+        settings.rate = app.knobNumber("rate");
+        settings.gravity = float(app.knobNumber("gravity"));
+        settings.seed = app.seed();
+        settings.sources = systemSources(app);
+        std::string error = gpuContainer.make(settings, "ParticleSimulation.vertexshader");
+        if (!error.empty()) app.fail(error);
+        return error.empty();
+    }
+
     bool draw(ogl::App& app) {  // false: it could not (said why)
-        if (app.changed({"systems", "container"}) && !app.changed("variant")) makeContainers(app);
+        const bool gpuSim = app.knob("sim") == "gpu";
+        if (gpuSim && app.changed({"sim", "systems", "max-particles", "variant"})) {
+            if (!makeGpuContainer(app)) return false;
+        } else if (!gpuSim && app.changed("sim") && !app.changed("variant")) {
+            gpuContainer.destroy();
+            makeContainers(app);
+        } else if (!gpuSim && app.changed({"systems", "container"}) && !app.changed("variant")) {
+            makeContainers(app);
+        }
         // The cheap knobs, each frame; a new size keeps the particles alive.
         const int containers = int(ParticlesContainers.size());
         int MaxParticles = 0, ParticlesCount = 0;
@@ -379,10 +410,10 @@ struct Particles {
         }
         ogl::ParticleSort sort = ogl::ParticleSort::Fast;
         ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
-        const bool animate = app.knob("animate") == "on";
+        const bool animate = !gpuSim && app.knob("animate") == "on";  // the ages are the CPU's
         const bool inYard = app.knob("scene") == "yard";
         const bool soft = inYard && app.knob("soft") == "on";  // the fountain alone meets nothing
-        if (app.changed({"variant", "animate", "soft", "scene"}) && !pickProgram(app, animate, soft)) {
+        if (app.changed({"variant", "animate", "soft", "scene", "sim"}) && !pickProgram(app, animate, soft)) {
             app.fail("cannot set up --animate " + app.knob("animate") + " --soft " + app.knob("soft"));
             return false;
         }
@@ -414,6 +445,8 @@ struct Particles {
             yard.draw(ViewProjectionMatrix);
             glBindFramebuffer(GL_FRAMEBUFFER, app.screenFramebuffer());
         }
+
+        if (gpuSim) return drawSimulatedOnGpu(app, ViewMatrix, ViewProjectionMatrix, delta, inYard, soft);
 
         // Nothing alive and nothing to spawn: no particle work at all.
         bool idle = true;
@@ -484,22 +517,7 @@ struct Particles {
         const bool tight = !animate && app.knob("particle-mesh") == "tight" && tightCorners > 0;
         glBindBuffer(GL_ARRAY_BUFFER, tight ? tight_vertex_buffer : billboard_vertex_buffer);
         glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);
-        glUseProgram(programID);
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, Texture);
-        glUniform1i(TextureID, 0);
-        glUniform3f(CameraRight_worldspace_ID, ViewMatrix[0][0], ViewMatrix[1][0], ViewMatrix[2][0]);
-        glUniform3f(CameraUp_worldspace_ID, ViewMatrix[0][1], ViewMatrix[1][1], ViewMatrix[2][1]);
-        glUniformMatrix4fv(ViewProjMatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
-        glUniform1f(ViewportHeightID, float(app.height()));
-        if (soft) {
-            glActiveTexture(GL_TEXTURE1);
-            glBindTexture(GL_TEXTURE_2D, sceneDepth.depthTexture);
-            glActiveTexture(GL_TEXTURE0);
-            glUniform1i(glGetUniformLocation(programID, "sceneDepth"), 1);
-            glUniform2f(glGetUniformLocation(programID, "NearFar"), 0.1f, ogl::controls().farPlane);
-            glUniform1f(glGetUniformLocation(programID, "SoftDistance"), float(app.knobNumber("soft-distance")));
-        }
+        useProgram(app, ViewMatrix, ViewProjectionMatrix, soft);
         // ParticlesCount instances of the 4-vertex strip: like that many glDrawArrays, but faster.
         // With one container a system, one draw each, its instances where its upload put them.
         GLintptr first = 0;
@@ -523,7 +541,73 @@ struct Particles {
         return true;
     }
 
+    // The particle program with this frame's camera (and the yard's depth, --soft).
+    void useProgram(ogl::App& app, const glm::mat4& ViewMatrix, const glm::mat4& ViewProjectionMatrix, bool soft) {
+        glUseProgram(programID);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, Texture);
+        glUniform1i(TextureID, 0);
+        glUniform3f(CameraRight_worldspace_ID, ViewMatrix[0][0], ViewMatrix[1][0], ViewMatrix[2][0]);
+        glUniform3f(CameraUp_worldspace_ID, ViewMatrix[0][1], ViewMatrix[1][1], ViewMatrix[2][1]);
+        glUniformMatrix4fv(ViewProjMatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
+        glUniform1f(ViewportHeightID, float(app.height()));
+        if (soft) {
+            glActiveTexture(GL_TEXTURE1);
+            glBindTexture(GL_TEXTURE_2D, sceneDepth.depthTexture);
+            glActiveTexture(GL_TEXTURE0);
+            glUniform1i(glGetUniformLocation(programID, "sceneDepth"), 1);
+            glUniform2f(glGetUniformLocation(programID, "NearFar"), 0.1f, ogl::controls().farPlane);
+            glUniform1f(glGetUniformLocation(programID, "SoftDistance"), float(app.knobNumber("soft-distance")));
+        }
+    }
+
+    // --sim gpu: the CPU spawns into the GPU's ring, one transform feedback pass steps it, and the
+    // live runs are drawn straight from the buffer the pass wrote, never read back. Blending is
+    // additive (GL_ONE): a sum does not depend on the order, so nothing needs sorting; what it
+    // costs in accuracy against the sorted CPU fountain is measured (README). No collisions or
+    // atlas frames here: those are the CPU's.
+    bool drawSimulatedOnGpu(ogl::App& app, const glm::mat4& ViewMatrix, const glm::mat4& ViewProjectionMatrix,
+                            double delta, bool inYard, bool soft) {
+        gpuContainer.setRate(app.knobNumber("rate"));
+        gpuContainer.setGravity(float(app.knobNumber("gravity")));
+        if (gpuContainer.ParticlesCount() == 0 && app.knobNumber("rate") == 0) return true;
+        {
+            auto pass = app.pass("particles.sim_gpu");
+            gpuContainer.simulate(delta);
+        }
+        if (gpuContainer.ParticlesCount() == 0) return true;
+        auto pass = app.fragmentCountingPass("particles.draw");
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE);
+        if (!inYard) glDisable(GL_DEPTH_TEST);
+        glDepthMask(GL_FALSE);
+        const bool tight = app.knob("particle-mesh") == "tight" && tightCorners > 0;
+        glBindBuffer(GL_ARRAY_BUFFER, tight ? tight_vertex_buffer : billboard_vertex_buffer);
+        glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        useProgram(app, ViewMatrix, ViewProjectionMatrix, soft);
+        for (ogl::GpuParticleSystem::Run run : gpuContainer.liveRuns()) {
+            glBindBuffer(GL_ARRAY_BUFFER, gpuContainer.stateBuffer());
+            glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, ogl::GpuParticleSystem::kStride,
+                                  (void*)(GLintptr(run.first) * ogl::GpuParticleSystem::kStride));
+            glBindBuffer(GL_ARRAY_BUFFER, gpuContainer.colorBuffer());
+            glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)(GLintptr(run.first) * 4));
+            if (tight) glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, tightCorners, run.count);
+            else glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, run.count);
+        }
+        // The CPU path's pointers back (its buffers, from their start) and its blending.
+        glBindBuffer(GL_ARRAY_BUFFER, particles_position_buffer);
+        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
+        glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)0);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_TRUE);
+        glEnable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);
+        return true;
+    }
+
     void destroy() {
+        gpuContainer.destroy();
         for (int attribute : {0, 1, 2, 3}) {
             glVertexAttribDivisor(GLuint(attribute), 0);
             glDisableVertexAttribArray(GLuint(attribute));
@@ -576,6 +660,11 @@ int main(int argc, char** argv) {
                                     "one each, sorted alone and drawn one system after another (where their clouds "
                                     "overlap, a far particle drawn later covers a near one)",
                                     {"shared", "separate"}),
+                  ogl::Knob::choice("sim", "cpu",
+                                    "particles: cpu (the text's), or gpu: transform feedback steps them between two "
+                                    "buffers, spawning stays on the CPU; drawn unsorted with additive blending "
+                                    "(no --collide, --sort or --animate there; --systems share the one container)",
+                                    {"cpu", "gpu"}),
                   ogl::Knob::choice("soft", "off",
                                     "particles in the yard: on fades each one out where it comes within "
                                     "--soft-distance of the floor or a box behind it (no hard line where it cuts in)",

@@ -142,11 +142,12 @@ TEST(LiveKnobs, EveryChangeOfEveryRebuildKnobInOneRunLeavesNothingAlive) {
     EXPECT_EQ(l16.exitCode, 0) << l16.output;
 
     LessonRun l18 = renderLesson("tutorial18_particles", "egl",
-                                 "--frames 22 --set variant=billboards@2 --set billboard=2d@3 --set billboard=fixed@4 "
+                                 "--frames 25 --set variant=billboards@2 --set billboard=2d@3 --set billboard=fixed@4 "
                                  "--set variant=particles@5 --set max-particles=10@8 --set max-particles=5000@9 "
                                  "--set variant=billboards@10 --set variant=particles@11 --set systems=3@12 "
                                  "--set container=separate@13 --set max-particles=600@14 --set animate=on@15 "
-                                 "--set scene=yard@16 --set soft=on@17 --set systems=1@18 --set soft=off@19");
+                                 "--set scene=yard@16 --set soft=on@17 --set systems=1@18 --set soft=off@19 "
+                                 "--set sim=gpu@20 --set max-particles=900@21 --set systems=2@22 --set sim=cpu@23");
     EXPECT_EQ(l18.exitCode, 0) << l18.output;
 
     LessonRun l10 = renderLesson("tutorial10_transparency", "egl",

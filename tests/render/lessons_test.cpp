@@ -286,3 +286,31 @@ TEST(Lesson, SeparateSystemsDrawTheFarOneOverTheNearOne) {
     EXPECT_GT(shared_ / double(differ), separate_ / double(differ) + 2.5) << "the near red system on top";
     EXPECT_GT(ogl::compareImages(alone.image, shared.image, 8).failFraction(), 0.2) << "two systems, not one";
 }
+
+// --sim gpu: the particles are stepped by transform feedback (pass particles.sim_gpu) and drawn
+// from the buffer it wrote: no CPU simulation, sort or upload pass; the CPU path runs no GPU
+// pass. (The positions equal the CPU's: unit_tests' GpuParticles.) Additive blending brightens
+// where particles pile up, so the picture is brighter than the sorted fountain's, never darker.
+TEST(Lesson, GpuSimulationRunsOnlyItsOwnPassAndAddsLight) {
+    const std::string stats = lessonPath("tutorial18_particles") + " --backend egl --size 64x64 --stats --frames 3";
+    LessonRun gpu = runCommand(stats + " --sim gpu");
+    LessonRun cpu = runCommand(stats);
+    ASSERT_EQ(gpu.exitCode, 0) << gpu.output;
+    ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
+    EXPECT_TRUE(contains(gpu.output, "particles.sim_gpu")) << gpu.output;
+    for (const char* pass : {"particles.sim ", "particles.sort", "particles.upload"})
+        EXPECT_FALSE(contains(gpu.output, pass)) << pass << "\n" << gpu.output;
+    EXPECT_FALSE(contains(cpu.output, "particles.sim_gpu")) << cpu.output;
+    EXPECT_TRUE(contains(cpu.output, "particles.sort")) << cpu.output;
+
+    LessonRun sorted = renderLesson("tutorial18_particles", "egl", "--rate 3000 --frames 200");
+    LessonRun added = renderLesson("tutorial18_particles", "egl", "--rate 3000 --frames 200 --sim gpu");
+    ASSERT_EQ(added.exitCode, 0) << added.output;
+    size_t darker = 0, brighter = 0;
+    for (size_t i = 0; i < sorted.image.rgb.size(); ++i) {
+        int d = int(added.image.rgb[i]) - int(sorted.image.rgb[i]);
+        darker += d < -2, brighter += d > 8;
+    }
+    EXPECT_EQ(darker, 0u) << "a sum of the same particles over the same background is never darker";
+    EXPECT_GT(brighter, sorted.image.rgb.size() / 20) << "it brightens where they overlap";
+}
