@@ -11,10 +11,10 @@ std::string GpuParticleSystem::make(const ParticleSettings& settings, const char
     spawner_ = ParticleSpawner(settings);
     gravity_ = settings.gravity;
     max_ = std::max(settings.maxParticles, 1);
-    program_ = LoadTransformFeedbackShader(shaderFile, {"outPositionSize", "outSpeedLife"});
-    if (!program_) return std::string("cannot build ") + shaderFile;
-    dtLocation_ = glGetUniformLocation(program_, "dt");
-    gravityLocation_ = glGetUniformLocation(program_, "gravity");
+    program_ = LoadTransformFeedbackShader(shaderFile, {"outPositionSize", "outSpeedLife"}, {{"COLLIDE_DEPTH", 0}});
+    collideProgram_ =
+        LoadTransformFeedbackShader(shaderFile, {"outPositionSize", "outSpeedLife"}, {{"COLLIDE_DEPTH", 1}});
+    if (!program_ || !collideProgram_) return std::string("cannot build ") + shaderFile;
     // Every slot starts dead: life -1, size 0.
     std::vector<GLfloat> dead(size_t(max_) * 8, 0.0f);
     for (size_t i = 0; i < size_t(max_); ++i) dead[i * 8 + 7] = -1.0f;
@@ -41,6 +41,8 @@ std::string GpuParticleSystem::make(const ParticleSettings& settings, const char
 
 void GpuParticleSystem::destroy() {
     glDeleteProgram(program_);
+    glDeleteProgram(collideProgram_);
+    collideProgram_ = 0;
     glDeleteBuffers(2, state_);
     glDeleteBuffers(1, &color_);
     glDeleteVertexArrays(2, vertexArrays_);
@@ -49,7 +51,7 @@ void GpuParticleSystem::destroy() {
     batches_.clear();
 }
 
-void GpuParticleSystem::simulate(double dt) {
+void GpuParticleSystem::simulate(double dt, const DepthCollision* collision) {
     // Spawn: the ring's next slots, new particles written into the buffer the step reads. A full
     // ring drops the rest, as ParticleSystem does.
     int n = std::min(spawner_.due(dt), max_ - count_);
@@ -89,9 +91,20 @@ void GpuParticleSystem::simulate(double dt) {
     }
     GLint lessonVertexArray = 0;
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &lessonVertexArray);
-    glUseProgram(program_);
-    glUniform1f(dtLocation_, delta);
-    glUniform1f(gravityLocation_, gravity_);
+    const GLuint program = collision ? collideProgram_ : program_;
+    glUseProgram(program);
+    glUniform1f(glGetUniformLocation(program, "dt"), delta);
+    glUniform1f(glGetUniformLocation(program, "gravity"), gravity_);
+    if (collision) {
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, collision->depthTexture);
+        glActiveTexture(GL_TEXTURE0);
+        glUniform1i(glGetUniformLocation(program, "sceneDepth"), 1);
+        glUniformMatrix4fv(glGetUniformLocation(program, "VP"), 1, GL_FALSE, &collision->viewProjection[0][0]);
+        glm::mat4 inverse = glm::inverse(collision->viewProjection);
+        glUniformMatrix4fv(glGetUniformLocation(program, "inverseVP"), 1, GL_FALSE, &inverse[0][0]);
+        glUniform1f(glGetUniformLocation(program, "restitution"), collision->restitution);
+    }
     glBindVertexArray(vertexArrays_[current_]);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, state_[1 - current_]);
     glEnable(GL_RASTERIZER_DISCARD);  // nothing is drawn: the vertices go to the other buffer

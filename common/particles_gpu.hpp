@@ -29,9 +29,16 @@ public:
     void destroy();
     bool made() const { return program_ != 0; }
 
+    // --collide depth: what the particles bounce off, the surfaces the camera sees.
+    struct DepthCollision {
+        GLuint depthTexture = 0;  // window depths, the screen's size
+        glm::mat4 viewProjection{1.0f};
+        float restitution = 0.5f;
+    };
     // One frame: the CPU spawns what dt is due into the ring's next slots (uploaded where they
-    // go), then the GPU steps every slot by dt, clamped as ParticleSystem clamps it.
-    void simulate(double dt);
+    // go), then the GPU steps every slot by dt, clamped as ParticleSystem clamps it (and, given
+    // a collision, bounces them off the depths; texture unit 1 is used for them).
+    void simulate(double dt, const DepthCollision* collision = nullptr);
     void setRate(double rate) { spawner_.setRate(rate); }
     void setGravity(float gravity) { gravity_ = gravity; }
 
@@ -59,8 +66,7 @@ private:
         float life;  // what the shader's life of each of them is now
     };
     std::deque<Batch> batches_;  // oldest first
-    GLuint program_ = 0, state_[2] = {0, 0}, color_ = 0, vertexArrays_[2] = {0, 0};
-    GLint dtLocation_ = -1, gravityLocation_ = -1;
+    GLuint program_ = 0, collideProgram_ = 0, state_[2] = {0, 0}, color_ = 0, vertexArrays_[2] = {0, 0};
     int current_ = 0;
     uint64_t spawned_ = 0;
 };

@@ -179,9 +179,10 @@ GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path,
     return ProgramID;
 }
 
-GLuint LoadTransformFeedbackShader(const char* vertex_file_path, const std::vector<const char*>& varyings) {
+GLuint LoadTransformFeedbackShader(const char* vertex_file_path, const std::vector<const char*>& varyings,
+                                   const ogl::Defines& defines) {
     GLuint VertexShaderID = glCreateShader(GL_VERTEX_SHADER);
-    if (!compileFile(VertexShaderID, vertex_file_path, ogl::Defines())) {
+    if (!compileFile(VertexShaderID, vertex_file_path, defines)) {
         glDeleteShader(VertexShaderID);
         return 0;
     }

@@ -25,7 +25,8 @@ GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path,
 // A program of one vertex shader whose outputs `varyings` are captured by transform feedback,
 // interleaved into one buffer (no fragment shader: it runs with GL_RASTERIZER_DISCARD). 0 after
 // printing why, as LoadShaders.
-GLuint LoadTransformFeedbackShader(const char* vertex_file_path, const std::vector<const char*>& varyings);
+GLuint LoadTransformFeedbackShader(const char* vertex_file_path, const std::vector<const char*>& varyings,
+                                   const ogl::Defines& defines = ogl::Defines());
 
 namespace ogl {
 // Turns a driver's info log into lines that start with `file:line:` where the driver names a

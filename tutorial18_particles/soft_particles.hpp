@@ -1,7 +1,7 @@
-// Going further (--soft on): soft particles. Where a particle cuts into the yard's floor or a box,
+// Going further (--soft on): soft particles. (--collide depth reads the same texture.) Where a particle cuts into the yard's floor or a box,
 // the text's particles end in a hard line; soft ones fade out as they come within --soft-distance
 // of the geometry behind them, which needs that geometry's depth in a texture. It is drawn there
-// by a depth pass of its own (pass particles.soft_depth: the yard again, 36 triangles, into a
+// by a depth pass of its own (pass particles.scene_depth: the yard again, 36 triangles, into a
 // depth texture the size of the screen), not copied with glBlitFramebuffer: a blit of depth needs
 // the source's depth format exactly, which a window does not tell (and multisamples, by default
 // here), and drawing the yard twice costs less than the wait a blit would add on llvmpipe.

@@ -413,6 +413,7 @@ struct Particles {
         const bool animate = !gpuSim && app.knob("animate") == "on";  // the ages are the CPU's
         const bool inYard = app.knob("scene") == "yard";
         const bool soft = inYard && app.knob("soft") == "on";  // the fountain alone meets nothing
+        const bool depthCollide = gpuSim && inYard && app.knob("collide") == "depth";
         if (app.changed({"variant", "animate", "soft", "scene", "sim"}) && !pickProgram(app, animate, soft)) {
             app.fail("cannot set up --animate " + app.knob("animate") + " --soft " + app.knob("soft"));
             return false;
@@ -432,8 +433,8 @@ struct Particles {
             auto pass = app.pass("yard");
             yard.draw(ViewProjectionMatrix);
         }
-        if (soft) {  // the yard's depth again, into a texture the particles read
-            auto pass = app.pass("particles.soft_depth");
+        if (soft || depthCollide) {  // the yard's depth again, into a texture the particles read
+            auto pass = app.pass("particles.scene_depth");
             std::string error = sceneDepth.ensure(app.width(), app.height());
             if (!error.empty()) {
                 app.fail(error);
@@ -446,7 +447,7 @@ struct Particles {
             glBindFramebuffer(GL_FRAMEBUFFER, app.screenFramebuffer());
         }
 
-        if (gpuSim) return drawSimulatedOnGpu(app, ViewMatrix, ViewProjectionMatrix, delta, inYard, soft);
+        if (gpuSim) return drawSimulatedOnGpu(app, ViewMatrix, ViewProjectionMatrix, delta, inYard, soft, depthCollide);
 
         // Nothing alive and nothing to spawn: no particle work at all.
         bool idle = true;
@@ -564,16 +565,20 @@ struct Particles {
     // --sim gpu: the CPU spawns into the GPU's ring, one transform feedback pass steps it, and the
     // live runs are drawn straight from the buffer the pass wrote, never read back. Blending is
     // additive (GL_ONE): a sum does not depend on the order, so nothing needs sorting; what it
-    // costs in accuracy against the sorted CPU fountain is measured (README). No collisions or
-    // atlas frames here: those are the CPU's.
+    // costs in accuracy against the sorted CPU fountain is measured (README). Collisions here are
+    // against the depths the camera sees (--collide depth); the planes and atlas frames are the CPU's.
     bool drawSimulatedOnGpu(ogl::App& app, const glm::mat4& ViewMatrix, const glm::mat4& ViewProjectionMatrix,
-                            double delta, bool inYard, bool soft) {
+                            double delta, bool inYard, bool soft, bool depthCollide) {
         gpuContainer.setRate(app.knobNumber("rate"));
         gpuContainer.setGravity(float(app.knobNumber("gravity")));
         if (gpuContainer.ParticlesCount() == 0 && app.knobNumber("rate") == 0) return true;
         {
             auto pass = app.pass("particles.sim_gpu");
-            gpuContainer.simulate(delta);
+            ogl::GpuParticleSystem::DepthCollision collision;
+            collision.depthTexture = sceneDepth.depthTexture;
+            collision.viewProjection = ViewProjectionMatrix;
+            collision.restitution = float(app.knobNumber("restitution"));
+            gpuContainer.simulate(delta, depthCollide ? &collision : nullptr);
         }
         if (gpuContainer.ParticlesCount() == 0) return true;
         auto pass = app.fragmentCountingPass("particles.draw");
@@ -648,9 +653,10 @@ int main(int argc, char** argv) {
                                     "particles: the text's fountain alone, or in a yard (a floor and two boxes)",
                                     {"fountain", "yard"}),
                   ogl::Knob::choice("collide", "none",
-                                    "particles in the yard: none, or planes (they bounce off the floor's and the "
-                                    "boxes' faces, on the CPU)",
-                                    {"none", "planes"}),
+                                    "particles in the yard: none; planes (they bounce off the floor's and the "
+                                    "boxes' faces, on the CPU: --sim cpu); depth (off the depths the camera sees, "
+                                    "on the GPU: --sim gpu)",
+                                    {"none", "planes", "depth"}),
                   ogl::Knob::number("restitution", 0.5, "particles: the speed across a face kept at a bounce", 0, 1),
                   ogl::Knob::integer("systems", 1, "particles: that many fountains, tinted, side by side and one "
                                                    "behind the other (2..4)",
@@ -663,7 +669,8 @@ int main(int argc, char** argv) {
                   ogl::Knob::choice("sim", "cpu",
                                     "particles: cpu (the text's), or gpu: transform feedback steps them between two "
                                     "buffers, spawning stays on the CPU; drawn unsorted with additive blending "
-                                    "(no --collide, --sort or --animate there; --systems share the one container)",
+                                    "(no --collide planes, --sort or --animate there; --systems share the one "
+                                    "container)",
                                     {"cpu", "gpu"}),
                   ogl::Knob::choice("soft", "off",
                                     "particles in the yard: on fades each one out where it comes within "

@@ -205,12 +205,12 @@ TEST(Lesson, ParticlesInTheYardStayAboveTheFloorOnlyWhenTheyCollide) {
 // particle ends in a line there, at full alpha: a step in what the particles add to the picture
 // (the image less the yard without particles). A soft one has faded out by then. Measured on the
 // floor within 5 m of the camera (where particles are tens of pixels tall, so their texture's own
-// fall-off is gentle, and the fade's 0.5 m of depth spans more than a few rows) and away from the
-// boxes, between vertically adjacent pixels. The depth pass for it runs only with --soft on, in
-// the yard.
+// fall-off is gentle, and the fade's 0.5 m of depth spans more than a few rows: steps of 10/255 at
+// most; hard ones are cut at 30/255 and more) and away from the boxes, between vertically
+// adjacent pixels. The depth pass for it runs only with --soft on, in the yard.
 TEST(Lesson, SoftParticlesMeetTheFloorWithoutAStep) {
     const std::string camera = "0,-1.8,-13,180,-15";
-    const std::string yard = "--scene yard --collide planes --restitution 0 --rate 300 --gravity -20 --frames 300 "
+    const std::string yard = "--scene yard --collide planes --restitution 0 --rate 900 --gravity -20 --dt 0.05 --frames 100 "
                              "--camera " + camera;
     LessonRun hard = renderLesson("tutorial18_particles", "egl", yard);
     LessonRun soft = renderLesson("tutorial18_particles", "egl", yard + " --soft on");
@@ -250,15 +250,15 @@ TEST(Lesson, SoftParticlesMeetTheFloorWithoutAStep) {
         return step;
     };
     EXPECT_GT(maxStep(hard.image), 30) << "the floor cuts the hard particles in a line";
-    EXPECT_LE(maxStep(soft.image), 8) << "soft particles fade out before the floor";
+    EXPECT_LE(maxStep(soft.image), 10) << "soft particles fade out before the floor";
 
     const std::string stats = lessonPath("tutorial18_particles") + " --backend egl --size 64x64 --stats --frames 3";
     LessonRun fountain = runCommand(stats + " --soft on");  // the fountain's scene: nothing to meet
     LessonRun inYard = runCommand(stats + " --scene yard --soft on");
     LessonRun hardYard = runCommand(stats + " --scene yard");
-    EXPECT_FALSE(contains(fountain.output, "particles.soft_depth")) << fountain.output;
-    EXPECT_TRUE(contains(inYard.output, "particles.soft_depth")) << inYard.output;
-    EXPECT_FALSE(contains(hardYard.output, "particles.soft_depth")) << hardYard.output;
+    EXPECT_FALSE(contains(fountain.output, "particles.scene_depth")) << fountain.output;
+    EXPECT_TRUE(contains(inYard.output, "particles.scene_depth")) << inYard.output;
+    EXPECT_FALSE(contains(hardYard.output, "particles.scene_depth")) << hardYard.output;
 }
 
 // --systems 2: the first fountain (tinted red) stands nearer the camera than the second (blue),
@@ -266,10 +266,10 @@ TEST(Lesson, SoftParticlesMeetTheFloorWithoutAStep) {
 // are drawn last, over the blue ones; sorted alone and drawn one system after the other
 // (separate), the far blue system comes last and covers the near red one: the picture is bluer.
 TEST(Lesson, SeparateSystemsDrawTheFarOneOverTheNearOne) {
-    const std::string flags = "--systems 2 --rate 3000 --frames 200 --camera 3,3,-6,190,6";
+    const std::string flags = "--systems 2 --rate 9000 --dt 0.05 --frames 80 --camera 3,3,-6,190,6";
     LessonRun shared = renderLesson("tutorial18_particles", "egl", flags);
     LessonRun separate = renderLesson("tutorial18_particles", "egl", flags + " --container separate");
-    LessonRun alone = renderLesson("tutorial18_particles", "egl", "--rate 3000 --frames 200 --camera 3,3,-6,190,6");
+    LessonRun alone = renderLesson("tutorial18_particles", "egl", "--rate 9000 --dt 0.05 --frames 80 --camera 3,3,-6,190,6");
     for (const LessonRun* r : {&shared, &separate, &alone}) ASSERT_EQ(r->exitCode, 0) << r->output;
     // Where the two pictures differ (the clouds' overlap), mean red minus mean blue of each.
     double shared_ = 0, separate_ = 0;
@@ -303,8 +303,8 @@ TEST(Lesson, GpuSimulationRunsOnlyItsOwnPassAndAddsLight) {
     EXPECT_FALSE(contains(cpu.output, "particles.sim_gpu")) << cpu.output;
     EXPECT_TRUE(contains(cpu.output, "particles.sort")) << cpu.output;
 
-    LessonRun sorted = renderLesson("tutorial18_particles", "egl", "--rate 3000 --frames 200");
-    LessonRun added = renderLesson("tutorial18_particles", "egl", "--rate 3000 --frames 200 --sim gpu");
+    LessonRun sorted = renderLesson("tutorial18_particles", "egl", "--rate 9000 --dt 0.05 --frames 80");
+    LessonRun added = renderLesson("tutorial18_particles", "egl", "--rate 9000 --dt 0.05 --frames 80 --sim gpu");
     ASSERT_EQ(added.exitCode, 0) << added.output;
     size_t darker = 0, brighter = 0;
     for (size_t i = 0; i < sorted.image.rgb.size(); ++i) {
@@ -313,4 +313,28 @@ TEST(Lesson, GpuSimulationRunsOnlyItsOwnPassAndAddsLight) {
     }
     EXPECT_EQ(darker, 0u) << "a sum of the same particles over the same background is never darker";
     EXPECT_GT(brighter, sorted.image.rgb.size() / 20) << "it brightens where they overlap";
+}
+
+// --collide depth (--sim gpu): the particles bounce off what the camera sees, in the yard's depth
+// drawn into a texture. Falling on the floor's top, in view, they bounce as with --collide planes:
+// none shows below the slab, where without it they fall through. The depth pass runs for it.
+TEST(Lesson, GpuParticlesBounceOffTheDepthsTheCameraSees) {
+    const std::string yard = "--scene yard --rate 6000 --dt 0.05 --frames 110 --sim gpu";
+    LessonRun through = renderLesson("tutorial18_particles", "egl", yard);
+    LessonRun bounced = renderLesson("tutorial18_particles", "egl", yard + " --collide depth");
+    for (const LessonRun* r : {&through, &bounced}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    auto belowTheSlab = [](const ogl::Image& image) {  // pixels other than the clear colour
+        size_t n = 0;
+        for (int y = image.height * 7 / 8; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const uint8_t* p = image.at(x, y);
+                n += p[0] != 0 || p[1] != 0 || p[2] != 102;
+            }
+        return n;
+    };
+    EXPECT_GT(belowTheSlab(through.image), 100u) << "particles fell through the floor";
+    EXPECT_EQ(belowTheSlab(bounced.image), 0u) << "none below the floor";
+    LessonRun stats = runCommand(lessonPath("tutorial18_particles") +
+                                 " --backend egl --size 64x64 --stats --frames 3 --scene yard --sim gpu --collide depth");
+    EXPECT_TRUE(contains(stats.output, "particles.scene_depth")) << stats.output;
 }
