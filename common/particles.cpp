@@ -221,6 +221,23 @@ static bool inside(const glm::vec3& p, const ParticleCollider& b) {
     return p.x > b.min.x && p.x < b.max.x && p.y > b.min.y && p.y < b.max.y && p.z > b.min.z && p.z < b.max.z;
 }
 
+// Whether the segment from -> to passes through the inside of box b (slab test, t in [0, 1]).
+static bool pathCrosses(glm::vec3 from, glm::vec3 to, const ParticleCollider& b) {
+    float enter = 0.0f, leave = 1.0f;
+    for (int k = 0; k < 3; ++k) {
+        const float move = to[k] - from[k];
+        if (move == 0.0f) {
+            if (from[k] <= b.min[k] || from[k] >= b.max[k]) return false;
+            continue;
+        }
+        float t0 = (b.min[k] - from[k]) / move, t1 = (b.max[k] - from[k]) / move;
+        if (t0 > t1) std::swap(t0, t1);
+        enter = std::max(enter, t0), leave = std::min(leave, t1);
+        if (enter >= leave) return false;
+    }
+    return true;
+}
+
 int ParticleSystem::collide(double dt, const std::vector<ParticleCollider>& colliders, float restitution) {
     const float delta = dt > 0 ? float(std::min(dt, kParticleMaxStep)) : 0.0f;
     if (delta == 0.0f) return 0;
@@ -228,10 +245,11 @@ int ParticleSystem::collide(double dt, const std::vector<ParticleCollider>& coll
     for (int i = 0; i < count_; ++i) {
         Particle& p = ParticlesContainer_[size_t(i)];
         for (const ParticleCollider& b : colliders) {
-            if (!inside(p.pos, b)) continue;
-            // Where the step started (step() moved it by speed × delta), and the face its path
-            // crossed last: the axis whose slab it entered latest (slab test).
+            // Where the step started (step() moved it by speed × delta). It hit the box if it
+            // ends inside, or if its path went through (a long step through a thin slab).
             const glm::vec3 from = p.pos - p.speed * delta;
+            if (!inside(p.pos, b) && !pathCrosses(from, p.pos, b)) continue;
+            // The face its path crossed last: the axis whose slab it entered latest (slab test).
             int axis = -1;
             float face = 0.0f, latest = -1.0f;
             for (int k = 0; k < 3; ++k) {

@@ -322,6 +322,31 @@ class Sweep:
                             notes=f"sort cpu {sort_ms:.3f} ms, {sim} cpu {sim_ms:.3f} ms",
                             progress=f"lesson18 {n // 1000}k live {s} (sort {sort_ms:.2f} ms, {sim} {sim_ms:.2f} ms)")
 
+    def effects(self):
+        """Lesson 18's going-further knobs at each live count: what each costs, per pass, and how
+        far its picture is from the plain fountain's (or the plain yard's) at the same count."""
+        L = "tutorial18_particles"
+        fill, timed = self.a.particle_warmup, self.a.particle_frames
+        fountain = [("mesh quad", ["--particle-mesh", "quad"]), ("animate", ["--animate", "on"]),
+                    ("systems 4 shared", ["--systems", "4"]),
+                    ("systems 4 separate", ["--systems", "4", "--container", "separate"]),
+                    ("sim gpu", ["--sim", "gpu"])]
+        yard = [("collide planes", ["--collide", "planes"]), ("soft", ["--soft", "on"]),
+                ("sim gpu, collide depth", ["--sim", "gpu", "--collide", "depth"])]
+        for n in self.a.effect_counts:
+            base = ["--max-particles", str(n), "--rate", str(int(1.25 * n)), "--dt", "0.1"]
+            for scene, settings in (("fountain", fountain), ("yard", yard)):
+                ref_png = os.path.join(self.img, f"l18-effects-{n}-{scene}.png")
+                flags = base + (["--scene", "yard"] if scene == "yard" else [])
+                b = self.render(L, flags, ref_png, fill + timed, fill)
+                self.record(f"particle effects ({n // 1000}k)", L, f"{n} {scene}", f"{n} {scene}", ref_png, ref_png,
+                            b, progress=f"lesson18 {n // 1000}k {scene}")
+                for name, extra in settings:
+                    png = os.path.join(self.img, f"l18-effects-{n}-{name.replace(' ', '-').replace(',', '')}.png")
+                    b = self.render(L, flags + extra, png, fill + timed, fill)
+                    self.record(f"particle effects ({n // 1000}k)", L, f"{n} {name}", f"{n} {scene}", png, ref_png,
+                                b, progress=f"lesson18 {n // 1000}k {name}")
+
     def lightmap(self):
         L, cam = "tutorial15_lightmaps", "2.5,0.8,5,-165,-12"
         room = os.path.join(self.build, "assets", "room.obj")
@@ -510,10 +535,12 @@ def main():
     ap.add_argument("--particle-frames", type=int, default=30, help="timed particle frames")
     ap.add_argument("--particle-counts", type=lambda s: [int(v) for v in s.split(",")],
                     default=[10000, 100000, 1000000])
+    ap.add_argument("--effect-counts", type=lambda s: [int(v) for v in s.split(",")], default=[10000, 100000],
+                    help="live counts for --only effects (1,000,000 takes about a minute a setting)")
     ap.add_argument("--lightmap-size", type=int, default=1024)
     ap.add_argument("--lightmap-samples", type=lambda s: [int(v) for v in s.split(",")],
                     default=[4, 8, 16, 32, 64, 128, 256])
-    ap.add_argument("--only", default="shadow,truth,msaa,texfilter,particles,lightmap",
+    ap.add_argument("--only", default="shadow,truth,msaa,texfilter,particles,effects,lightmap",
                     help="comma-separated knobs to sweep")
     a = ap.parse_args()
 
@@ -524,8 +551,8 @@ def main():
         sys.exit(f"sweep: --size expects WxH, got {a.size!r}")
     knobs = a.only.split(",")
     for knob in knobs:
-        if knob not in ("shadow", "truth", "msaa", "texfilter", "particles", "lightmap"):
-            sys.exit(f"sweep: unknown knob {knob!r} (shadow, truth, msaa, texfilter, particles, lightmap)")
+        if knob not in ("shadow", "truth", "msaa", "texfilter", "particles", "effects", "lightmap"):
+            sys.exit(f"sweep: unknown knob {knob!r} (shadow, truth, msaa, texfilter, particles, effects, lightmap)")
     os.makedirs(a.out, exist_ok=True)
     t0 = time.monotonic()
     s = Sweep(a)

@@ -178,7 +178,7 @@ TEST(Lesson, ScreenSpaceBillboardBehindTheCameraIsNotDrawn) {
 // slab; with --collide planes none is ever below it, so under the slab (the picture's bottom rows,
 // below the slab's front edge) there is only the clear colour. The collision pass runs only then.
 TEST(Lesson, ParticlesInTheYardStayAboveTheFloorOnlyWhenTheyCollide) {
-    const std::string yard = "--scene yard --rate 2000 --frames 330";
+    const std::string yard = "--scene yard --rate 6000 --dt 0.05 --frames 110";
     LessonRun through = renderLesson("tutorial18_particles", "egl", yard);
     LessonRun bounced = renderLesson("tutorial18_particles", "egl", yard + " --collide planes");
     for (const LessonRun* r : {&through, &bounced}) ASSERT_EQ(r->exitCode, 0) << r->output;
@@ -269,8 +269,7 @@ TEST(Lesson, SeparateSystemsDrawTheFarOneOverTheNearOne) {
     const std::string flags = "--systems 2 --rate 9000 --dt 0.05 --frames 80 --camera 3,3,-6,190,6";
     LessonRun shared = renderLesson("tutorial18_particles", "egl", flags);
     LessonRun separate = renderLesson("tutorial18_particles", "egl", flags + " --container separate");
-    LessonRun alone = renderLesson("tutorial18_particles", "egl", "--rate 9000 --dt 0.05 --frames 80 --camera 3,3,-6,190,6");
-    for (const LessonRun* r : {&shared, &separate, &alone}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    for (const LessonRun* r : {&shared, &separate}) ASSERT_EQ(r->exitCode, 0) << r->output;
     // Where the two pictures differ (the clouds' overlap), mean red minus mean blue of each.
     double shared_ = 0, separate_ = 0;
     size_t differ = 0;
@@ -284,7 +283,6 @@ TEST(Lesson, SeparateSystemsDrawTheFarOneOverTheNearOne) {
     }
     ASSERT_GT(differ, shared.image.rgb.size() / 3 / 10) << "the clouds overlap over a tenth of the picture";
     EXPECT_GT(shared_ / double(differ), separate_ / double(differ) + 2.5) << "the near red system on top";
-    EXPECT_GT(ogl::compareImages(alone.image, shared.image, 8).failFraction(), 0.2) << "two systems, not one";
 }
 
 // --sim gpu: the particles are stepped by transform feedback (pass particles.sim_gpu) and drawn

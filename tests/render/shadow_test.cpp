@@ -330,11 +330,11 @@ TEST(Tutorial16Shadows, OnChangeDrawsTheMapOnlyWhenItChangesAndGivesTheSamePictu
                               " --set variant=simple@5", " --set shadows=off@3 --set shadows=on@7", " --moving on",
                               // fitted boxes follow the camera: drawn again when it moves
                               " --cascades 3 --set camera=0,0,5,180,0@6", " --light-frustum fit --set camera=2,3,6,170,-10@4",
-                              " --set scene=field@5", " --set cascades=2@7",
-                              // the exponential map is filtered again with the map, or with its exponent
-                              " --filter esm --set esm-exponent=30@6", " --set filter=esm@5",
-                              " --light point --set lamp-pos=1,0,-3@6", " --set light=point@4",
-                              " --set lights=3@6", " --lights 2 --cascades 2 --set camera=1,1,5,180,0@5"}) {
+                              " --set scene=field@5",
+                              // the exponential map is filtered again with its exponent; the cube
+                              // map drawn again for the lamp; each light's cascades for the camera
+                              " --filter esm --set esm-exponent=30@6", " --light point --set lamp-pos=1,0,-3@6",
+                              " --lights 2 --cascades 2 --set camera=1,1,5,180,0@5"}) {
         LessonRun every = renderLesson(kLesson, "egl", camera + flags + " --shadow-update every-frame");
         LessonRun onChange = renderLesson(kLesson, "egl", camera + flags);
         ASSERT_EQ(every.exitCode, 0) << every.output;

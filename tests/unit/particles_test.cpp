@@ -471,3 +471,22 @@ TEST(ParticleSources, NewParticlesComeFromEachSourceInTurnTintedByIt) {
         EXPECT_EQ(t.a, p.a) << k;
     }
 }
+
+// A long step (up to kParticleMaxStep, 0.1 s: a frame's hitch) can take a fast particle through
+// a thin slab and out of it; collide() still catches it: its path crossed the box.
+TEST(ParticleCollisions, AStepThroughAThinSlabIsCaught) {
+    ogl::ParticleSettings settings;
+    settings.maxParticles = 1;
+    settings.rate = 0;
+    settings.gravity = -400;  // about 10 m/s up, 20 m/s more down in the step: 1 m down
+    ogl::ParticleSystem system(settings);
+    system.spawn(1);
+    const glm::vec3 start = system.container()[0].pos;
+    const ogl::ParticleCollider slab{start + glm::vec3(-5, -0.7f, -5), start + glm::vec3(5, -0.5f, 5)};
+    system.step(0.1, glm::vec3(0));
+    ASSERT_LT(system.container()[0].pos.y, slab.min.y) << "the step alone goes through the 0.2 m slab";
+    const float speed = system.container()[0].speed.y;
+    EXPECT_EQ(system.collide(0.1, {slab}, 0.5f), 1);
+    EXPECT_FLOAT_EQ(system.container()[0].pos.y, slab.max.y) << "back on the top face";
+    EXPECT_FLOAT_EQ(system.container()[0].speed.y, -0.5f * speed) << "bounced";
+}
