@@ -174,6 +174,20 @@ TEST(Lesson, ScreenSpaceBillboardBehindTheCameraIsNotDrawn) {
     }
 }
 
+namespace {
+// Lesson 18's yard: the pixels other than the clear colour in the picture's bottom rows, below the
+// floor slab's front edge (particles that fell through the floor).
+size_t belowTheSlab(const ogl::Image& image) {
+    size_t n = 0;
+    for (int y = image.height * 7 / 8; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const uint8_t* p = image.at(x, y);
+            n += p[0] != 0 || p[1] != 0 || p[2] != 102;
+        }
+    return n;
+}
+}  // namespace
+
 // Lesson 18's yard: without collisions the particles fall through the floor and show below its
 // slab; with --collide planes none is ever below it, so under the slab (the picture's bottom rows,
 // below the slab's front edge) there is only the clear colour. The collision pass runs only then.
@@ -182,15 +196,6 @@ TEST(Lesson, ParticlesInTheYardStayAboveTheFloorOnlyWhenTheyCollide) {
     LessonRun through = renderLesson("tutorial18_particles", "egl", yard);
     LessonRun bounced = renderLesson("tutorial18_particles", "egl", yard + " --collide planes");
     for (const LessonRun* r : {&through, &bounced}) ASSERT_EQ(r->exitCode, 0) << r->output;
-    auto belowTheSlab = [](const ogl::Image& image) {  // pixels other than the clear colour
-        size_t n = 0;
-        for (int y = image.height * 7 / 8; y < image.height; ++y)
-            for (int x = 0; x < image.width; ++x) {
-                const uint8_t* p = image.at(x, y);
-                n += p[0] != 0 || p[1] != 0 || p[2] != 102;
-            }
-        return n;
-    };
     EXPECT_GT(belowTheSlab(through.image), 100u) << "particles fell through the floor";
     EXPECT_EQ(belowTheSlab(bounced.image), 0u) << "none below the floor";
     const std::string stats = lessonPath("tutorial18_particles") + " --backend egl --size 64x64 --stats --frames 3";
@@ -321,15 +326,6 @@ TEST(Lesson, GpuParticlesBounceOffTheDepthsTheCameraSees) {
     LessonRun through = renderLesson("tutorial18_particles", "egl", yard);
     LessonRun bounced = renderLesson("tutorial18_particles", "egl", yard + " --collide depth");
     for (const LessonRun* r : {&through, &bounced}) ASSERT_EQ(r->exitCode, 0) << r->output;
-    auto belowTheSlab = [](const ogl::Image& image) {  // pixels other than the clear colour
-        size_t n = 0;
-        for (int y = image.height * 7 / 8; y < image.height; ++y)
-            for (int x = 0; x < image.width; ++x) {
-                const uint8_t* p = image.at(x, y);
-                n += p[0] != 0 || p[1] != 0 || p[2] != 102;
-            }
-        return n;
-    };
     EXPECT_GT(belowTheSlab(through.image), 100u) << "particles fell through the floor";
     EXPECT_EQ(belowTheSlab(bounced.image), 0u) << "none below the floor";
     LessonRun stats = runCommand(lessonPath("tutorial18_particles") +
