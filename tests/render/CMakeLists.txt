@@ -8,18 +8,29 @@ foreach(line ${case_lines})
   endif()
   separate_arguments(parts UNIX_COMMAND "${line}")
   list(POP_FRONT parts name lesson)
+  # A lesson's later cases differ from its first in lesson code only, which the egl run covers;
+  # their osmesa runs are labelled osmesa-variant so the sanitizer run can skip them (scripts/test.sh).
+  set(osmesa_labels render)
+  if(lesson IN_LIST lessons_seen)
+    set(osmesa_labels "render;osmesa-variant")
+  endif()
+  list(APPEND lessons_seen ${lesson})
   foreach(backend egl osmesa)
+    set(labels render)
+    if(backend STREQUAL osmesa)
+      set(labels "${osmesa_labels}")
+    endif()
     add_test(NAME render.${name}.${backend}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh ${CMAKE_BINARY_DIR} ${golden_dir} ${out_dir}
               ${name} ${backend} ${lesson} ${parts})
     set_tests_properties(render.${name}.${backend} PROPERTIES
-      FIXTURES_SETUP render.${name}.${backend} LABELS render TIMEOUT 300)
+      FIXTURES_SETUP render.${name}.${backend} LABELS "${labels}" TIMEOUT 300)
   endforeach()
   # The two software paths must agree to within 2/255 on every pixel.
   add_test(NAME render.${name}.egl_vs_osmesa
     COMMAND imgdiff ${out_dir}/${name}.egl.png ${out_dir}/${name}.osmesa.png --tolerance 2 --max-fail 0)
   set_tests_properties(render.${name}.egl_vs_osmesa PROPERTIES
-    FIXTURES_REQUIRED "render.${name}.egl;render.${name}.osmesa" LABELS render)
+    FIXTURES_REQUIRED "render.${name}.egl;render.${name}.osmesa" LABELS "${osmesa_labels}")
 endforeach()
 
 # Checks from first principles, and how the lessons behave as programs (files, flags).

@@ -322,27 +322,34 @@ int framesOfPass(const std::string& output, const std::string& pass) {
 // --shadow-update on-change (the default) draws the map only when what it holds changes: the
 // room is static, so once; a knob that changes the map (the light, here at frame 6) once more;
 // a moving caster every frame. The pictures are every-frame's, bit for bit: the map it keeps
-// is the one every-frame would draw again.
-TEST(Tutorial16Shadows, OnChangeDrawsTheMapOnlyWhenItChangesAndGivesTheSamePicture) {
-    const std::string camera = " --camera " + kCamera + " --frames 12";
-    // Each change alone (a later one would draw the map again and hide a missed earlier one).
-    for (const char* flags : {" --set light=spot@6", " --set cull=back@4", " --set shadow-size=512@8",
-                              " --set variant=simple@5", " --set shadows=off@3 --set shadows=on@7", " --moving on",
-                              // fitted boxes follow the camera: drawn again when it moves
-                              " --cascades 3 --set camera=0,0,5,180,0@6", " --light-frustum fit --set camera=2,3,6,170,-10@4",
-                              " --set scene=field@5",
-                              // the exponential map is filtered again with its exponent; the cube
-                              // map drawn again for the lamp; each light's cascades for the camera
-                              " --filter esm --set esm-exponent=30@6", " --light point --set lamp-pos=1,0,-3@6",
-                              " --lights 2 --cascades 2 --set camera=1,1,5,180,0@5"}) {
-        LessonRun every = renderLesson(kLesson, "egl", camera + flags + " --shadow-update every-frame");
-        LessonRun onChange = renderLesson(kLesson, "egl", camera + flags);
-        ASSERT_EQ(every.exitCode, 0) << every.output;
-        ASSERT_EQ(onChange.exitCode, 0) << onChange.output;
-        ogl::ImageDiff d = ogl::compareImages(every.image, onChange.image, 0);
-        EXPECT_TRUE(d.sameSize);
-        EXPECT_EQ(d.failing, 0u) << flags << ": PSNR " << d.psnr;
-    }
+// is the one every-frame would draw again. Each change alone (a later one would draw the map
+// again and hide a missed earlier one), one test each so that they run side by side.
+class Tutorial16OnChange : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Tutorial16OnChange, GivesEveryFramesPictureBitForBit) {
+    const std::string flags = " --camera " + kCamera + " --frames 12" + GetParam();
+    LessonRun every = renderLesson(kLesson, "egl", flags + " --shadow-update every-frame");
+    LessonRun onChange = renderLesson(kLesson, "egl", flags);
+    ASSERT_EQ(every.exitCode, 0) << every.output;
+    ASSERT_EQ(onChange.exitCode, 0) << onChange.output;
+    ogl::ImageDiff d = ogl::compareImages(every.image, onChange.image, 0);
+    EXPECT_TRUE(d.sameSize);
+    EXPECT_EQ(d.failing, 0u) << GetParam() << ": PSNR " << d.psnr;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Changes, Tutorial16OnChange,
+    ::testing::Values(" --set light=spot@6", " --set cull=back@4", " --set shadow-size=512@8",
+                      " --set variant=simple@5", " --set shadows=off@3 --set shadows=on@7", " --moving on",
+                      // fitted boxes follow the camera: drawn again when it moves
+                      " --cascades 3 --set camera=0,0,5,180,0@6", " --light-frustum fit --set camera=2,3,6,170,-10@4",
+                      " --set scene=field@5",
+                      // the exponential map is filtered again with its exponent; the cube map
+                      // drawn again for the lamp; each light's cascades for the camera
+                      " --filter esm --set esm-exponent=30@6", " --light point --set lamp-pos=1,0,-3@6",
+                      " --lights 2 --cascades 2 --set camera=1,1,5,180,0@5"));
+
+TEST(Tutorial16Shadows, OnChangeDrawsTheMapOnlyWhenItChanges) {
     const std::string bench = lessonPath(kLesson) + " --backend egl --size 128x96 --benchmark --frames 330 --warmup 0";
     LessonRun still = runCommand(bench);
     LessonRun relit = runCommand(bench + " --set light=spot@100");
