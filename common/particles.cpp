@@ -55,34 +55,55 @@ bool parseParticleSort(const std::string& name, ParticleSort& out) {
 static double cross(glm::vec2 a, glm::vec2 b, glm::vec2 p) { return double(b.x - a.x) * (p.y - a.y) - double(b.y - a.y) * (p.x - a.x); }
 
 bool parseParticleMesh(const std::string& text, const std::string& name, ParticleMesh& mesh, std::string& error) {
-    mesh.corners.clear();
+    mesh.levels.clear();
     std::istringstream lines(text);
     int lineNo = 0;
+    auto fail = [&](int at, const std::string& why) { return error = name + ":" + std::to_string(at) + ": " + why, false; };
+    // A finished level: 3 to 8 corners, as many as level 0's, convex and counter-clockwise.
+    auto check = [&](int at) {
+        const std::vector<glm::vec2>& c = mesh.levels.back();
+        const size_t n = c.size(), level = mesh.levels.size() - 1;
+        if (n < 3 || n > 8) return fail(at, "level " + std::to_string(level) + " has " + std::to_string(n) + " corners, expected 3 to 8");
+        if (n != mesh.levels[0].size())
+            return fail(at, "level " + std::to_string(level) + " has " + std::to_string(n) + " corners, level 0 " +
+                                std::to_string(mesh.levels[0].size()));
+        for (size_t i = 0; i < n; ++i)
+            if (cross(c[i], c[(i + 1) % n], c[(i + 2) % n]) <= 0)
+                return fail(at, "level " + std::to_string(level) + " is not convex and counter-clockwise at corner " +
+                                    std::to_string((i + 1) % n));
+        return true;
+    };
     for (std::string line; std::getline(lines, line);) {
         ++lineNo;
         if (line.empty() || line[0] == '#') continue;
         std::istringstream words(line);
+        std::string word, rest;
+        if (line.compare(0, 6, "level ") == 0) {
+            long level = -1;
+            words >> word >> level;
+            if (!words || (words >> rest) || level != long(mesh.levels.size()))
+                return fail(lineNo, "expected \"level " + std::to_string(mesh.levels.size()) + "\"");
+            if (!mesh.levels.empty() && !check(lineNo - 1)) return false;
+            mesh.levels.emplace_back();
+            continue;
+        }
         double u = 0, v = 0;
-        std::string rest;
+        if (mesh.levels.empty()) return fail(lineNo, "expected \"level 0\" before the corners");
         if (!(words >> u >> v) || (words >> rest) || !std::isfinite(u) || !std::isfinite(v) || u < 0 || u > 1 ||
             v < 0 || v > 1)
-            return error = name + ":" + std::to_string(lineNo) + ": expected \"u v\" with each in [0,1]", false;
-        mesh.corners.emplace_back(float(u), float(v));
+            return fail(lineNo, "expected \"u v\" with each in [0,1]");
+        mesh.levels.back().emplace_back(float(u), float(v));
     }
-    const size_t n = mesh.corners.size();
-    if (n < 3 || n > 8) return error = name + ": " + std::to_string(n) + " corners, expected 3 to 8", false;
-    for (size_t i = 0; i < n; ++i)
-        if (cross(mesh.corners[i], mesh.corners[(i + 1) % n], mesh.corners[(i + 2) % n]) <= 0)
-            return error = name + ": not convex and counter-clockwise at corner " + std::to_string(i + 2), false;
-    return true;
+    if (mesh.levels.empty()) return error = name + ": no \"level 0\"", false;
+    return check(lineNo);
 }
 
-bool meshCoversTexels(const ParticleMesh& mesh, const std::vector<uint8_t>& rgba, int width, int height,
-                      std::string& error) {
-    const size_t n = mesh.corners.size();
+bool polygonCoversTexels(const std::vector<glm::vec2>& polygon, const std::vector<uint8_t>& rgba, int width,
+                         int height, std::string& error) {
+    const size_t n = polygon.size();
     auto inside = [&](glm::vec2 p) {
         for (size_t i = 0; i < n; ++i)
-            if (cross(mesh.corners[i], mesh.corners[(i + 1) % n], p) < -1e-9) return false;
+            if (cross(polygon[i], polygon[(i + 1) % n], p) < -1e-9) return false;
         return true;
     };
     for (int y = 0; y < height; ++y)
@@ -96,7 +117,7 @@ bool meshCoversTexels(const ParticleMesh& mesh, const std::vector<uint8_t>& rgba
                 if (!inside(c)) {
                     error = "texel " + std::to_string(x) + "," + std::to_string(y) + " (alpha " +
                             std::to_string(rgba[(size_t(y) * size_t(width) + size_t(x)) * 4 + 3]) +
-                            ") lies outside the mesh";
+                            ") lies outside the polygon";
                     return false;
                 }
         }
@@ -214,6 +235,65 @@ void ParticleSystem::step(double dt, const glm::vec3& CameraPosition) {
     }
     count_ = kept;
     orderValid_ = false;
+}
+
+// --collide depth, the CPU's port of ParticleSimulation.vertexshader's test (nearest texel, as the
+// depth texture is sampled there).
+namespace {
+struct DepthView {
+    const ParticleSystem::SceneDepths& scene;
+    glm::mat4 inverse;
+
+    float depthAt(glm::vec2 uv) const {
+        int x = std::clamp(int(std::floor(uv.x * float(scene.width))), 0, scene.width - 1);
+        int y = std::clamp(int(std::floor(uv.y * float(scene.height))), 0, scene.height - 1);
+        return scene.depth[size_t(y) * size_t(scene.width) + size_t(x)];
+    }
+    glm::vec3 surfaceAt(glm::vec2 uv) const {
+        glm::vec4 p = inverse * glm::vec4(glm::vec3(uv, depthAt(uv)) * 2.0f - 1.0f, 1.0f);
+        return glm::vec3(p) / p.w;
+    }
+    // Where p is on screen (xy) and its window depth (z); false off screen or behind the camera.
+    bool toWindow(glm::vec3 p, glm::vec3& window) const {
+        glm::vec4 clip = scene.viewProjection * glm::vec4(p, 1.0f);
+        if (!(clip.w > 0.0f)) return false;
+        window = glm::vec3(clip) / clip.w * 0.5f + 0.5f;
+        return window.x >= 0 && window.y >= 0 && window.x <= 1 && window.y <= 1;
+    }
+    bool behind(glm::vec3 window) const {
+        float surface = depthAt(glm::vec2(window));
+        return surface < 1.0f && window.z > surface;
+    }
+};
+}  // namespace
+
+int ParticleSystem::collideWithDepths(double dt, const SceneDepths& scene, float restitution) {
+    const float delta = dt > 0 ? float(std::min(dt, kParticleMaxStep)) : 0.0f;
+    if (delta == 0.0f || !scene.depth || scene.width < 3 || scene.height < 3) return 0;
+    const DepthView view{scene, glm::inverse(scene.viewProjection)};
+    const glm::vec2 texel(1.0f / float(scene.width), 1.0f / float(scene.height));
+    int bounces = 0;
+    for (int i = 0; i < count_; ++i) {
+        Particle& p = ParticlesContainer_[size_t(i)];
+        const glm::vec3 from = p.pos - p.speed * delta;
+        glm::vec3 before, after;
+        if (!view.toWindow(from, before) || !view.toWindow(p.pos, after)) continue;
+        if (view.behind(before) || !view.behind(after)) continue;  // no crossing this step
+        const glm::vec2 uv(after);
+        glm::vec3 n = glm::cross(view.surfaceAt(uv + glm::vec2(texel.x, 0)) - view.surfaceAt(uv - glm::vec2(texel.x, 0)),
+                                 view.surfaceAt(uv + glm::vec2(0, texel.y)) - view.surfaceAt(uv - glm::vec2(0, texel.y)));
+        const float length = glm::length(n);
+        if (!(length > 0.0f) || !std::isfinite(length)) continue;  // no surface to take a normal from
+        n /= length;
+        if (glm::dot(n, p.speed) > 0.0f) n = -n;  // against the particle's way in
+        p.speed -= (1.0f + restitution) * glm::dot(p.speed, n) * n;
+        p.pos = from;
+        p.cameradistance = squaredDistance(p.pos, lastCamera_);
+        ++bounces;
+    }
+    stats_.bounces += uint64_t(bounces);
+    orderValid_ = false;
+    return bounces;
 }
 
 // Whether p is strictly inside the box (a point on a face is outside: where collide() puts it).

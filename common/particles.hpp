@@ -84,18 +84,22 @@ enum class ParticleSort {
 bool parseParticleSort(const std::string& name, ParticleSort& out);
 
 // A tighter particle than the quad (lesson 18's going further: fill rate is the particles' cost):
-// a convex polygon in the texture's UV square (v up), counter-clockwise, drawn as a triangle fan.
-// tools/assetgen writes particle.mesh for the generated particle.DDS: one "u v" line a corner.
+// convex polygons in the texture's UV square (v up), counter-clockwise, drawn as a triangle fan,
+// one for each mip level from 0 that a polygon can serve (coarser levels blur alpha out to the
+// quad's corners). tools/assetgen writes particle.mesh for the generated particle.DDS: a
+// "level N" line, then one "u v" line a corner, for N = 0, 1, ... in order.
 struct ParticleMesh {
-    std::vector<glm::vec2> corners;
+    std::vector<std::vector<glm::vec2>> levels;  // levels[N]: the polygon for reads of levels <= N
 };
-// Reads particle.mesh text: 3 to 8 corners, each in [0,1]², convex and counter-clockwise.
-// False with "name:line: reason" in `error`.
+// Reads particle.mesh text: at least one level, each with the same number of corners (3 to 8), each
+// corner in [0,1]², each polygon convex and counter-clockwise. False with "name:line: reason" in
+// `error`.
 bool parseParticleMesh(const std::string& text, const std::string& name, ParticleMesh& mesh, std::string& error);
 // Whether every texel of an RGBA8 picture (rows bottom first, as GL reads them) with alpha > 0 lies
-// inside the polygon, grown by half a texel for bilinear filtering; if not, `error` names one.
-bool meshCoversTexels(const ParticleMesh& mesh, const std::vector<uint8_t>& rgba, int width, int height,
-                      std::string& error);
+// inside the polygon, grown by the half texel around it that bilinear filtering reaches; if not, `error`
+// names one.
+bool polygonCoversTexels(const std::vector<glm::vec2>& polygon, const std::vector<uint8_t>& rgba, int width,
+                         int height, std::string& error);
 
 // Lesson 18's going further, particle physics: a solid box the particles bounce off (the yard's
 // floor slab and boxes, each face a plane on the CPU). Bounds min < max on every axis.
@@ -156,6 +160,18 @@ public:
     // again. Colliders are solid: a particle never ends a step inside one (nor spawns there: the
     // emitter must be outside them). Returns the bounces.
     int collide(double dt, const std::vector<ParticleCollider>& colliders, float restitution);
+    // --collide depth on the CPU, after step() with the same dt: the surfaces the camera sees, as
+    // window depths (0..1, rows bottom first, 1 where nothing is) under viewProjection. A particle
+    // whose step took it from in front of that surface to behind it stays where it was, its speed
+    // across the surface reversed and times `restitution`, the surface's normal taken from the
+    // depths around; one that was behind already moves on (passing behind a box). The same test
+    // as --sim gpu's (ParticleSimulation.vertexshader). Returns the bounces.
+    struct SceneDepths {
+        const float* depth = nullptr;
+        int width = 0, height = 0;
+        glm::mat4 viewProjection{1.0f};
+    };
+    int collideWithDepths(double dt, const SceneDepths& scene, float restitution);
     // Orders this frame's live particles far to near (None: spawn order).
     void sort(ParticleSort mode);
     // Fills g_particule_position_size_data (x, y, z, size) and g_particule_color_data (r, g, b, a)

@@ -11,10 +11,11 @@ std::string GpuParticleSystem::make(const ParticleSettings& settings, const char
     spawner_ = ParticleSpawner(settings);
     gravity_ = settings.gravity;
     max_ = std::max(settings.maxParticles, 1);
-    program_ = LoadTransformFeedbackShader(shaderFile, {"outPositionSize", "outSpeedLife"}, {{"COLLIDE_DEPTH", 0}});
-    collideProgram_ =
-        LoadTransformFeedbackShader(shaderFile, {"outPositionSize", "outSpeedLife"}, {{"COLLIDE_DEPTH", 1}});
-    if (!program_ || !collideProgram_) return std::string("cannot build ") + shaderFile;
+    const std::vector<const char*> outputs = {"outPositionSize", "outSpeedLife"};
+    program_ = LoadTransformFeedbackShader(shaderFile, outputs, {{"COLLIDE_DEPTH", 0}, {"COLLIDE_PLANES", 0}});
+    collideProgram_ = LoadTransformFeedbackShader(shaderFile, outputs, {{"COLLIDE_DEPTH", 1}, {"COLLIDE_PLANES", 0}});
+    planesProgram_ = LoadTransformFeedbackShader(shaderFile, outputs, {{"COLLIDE_DEPTH", 0}, {"COLLIDE_PLANES", 1}});
+    if (!program_ || !collideProgram_ || !planesProgram_) return std::string("cannot build ") + shaderFile;
     // Every slot starts dead: life -1, size 0.
     std::vector<GLfloat> dead(size_t(max_) * 8, 0.0f);
     for (size_t i = 0; i < size_t(max_); ++i) dead[i * 8 + 7] = -1.0f;
@@ -42,7 +43,8 @@ std::string GpuParticleSystem::make(const ParticleSettings& settings, const char
 void GpuParticleSystem::destroy() {
     glDeleteProgram(program_);
     glDeleteProgram(collideProgram_);
-    collideProgram_ = 0;
+    glDeleteProgram(planesProgram_);
+    collideProgram_ = planesProgram_ = 0;
     glDeleteBuffers(2, state_);
     glDeleteBuffers(1, &color_);
     glDeleteVertexArrays(2, vertexArrays_);
@@ -51,7 +53,8 @@ void GpuParticleSystem::destroy() {
     batches_.clear();
 }
 
-void GpuParticleSystem::simulate(double dt, const DepthCollision* collision) {
+std::string GpuParticleSystem::simulate(double dt, const DepthCollision* collision, const PlaneCollision* planes) {
+    if (planes && planes->boxes.size() > 8) return "--sim gpu collides with 8 boxes at most";
     // Spawn: the ring's next slots, new particles written into the buffer the step reads. A full
     // ring drops the rest, as ParticleSystem does.
     int n = std::min(spawner_.due(dt), max_ - count_);
@@ -91,7 +94,7 @@ void GpuParticleSystem::simulate(double dt, const DepthCollision* collision) {
     }
     GLint lessonVertexArray = 0;
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &lessonVertexArray);
-    const GLuint program = collision ? collideProgram_ : program_;
+    const GLuint program = collision ? collideProgram_ : planes ? planesProgram_ : program_;
     glUseProgram(program);
     glUniform1f(glGetUniformLocation(program, "dt"), delta);
     glUniform1f(glGetUniformLocation(program, "gravity"), gravity_);
@@ -104,6 +107,15 @@ void GpuParticleSystem::simulate(double dt, const DepthCollision* collision) {
         glm::mat4 inverse = glm::inverse(collision->viewProjection);
         glUniformMatrix4fv(glGetUniformLocation(program, "inverseVP"), 1, GL_FALSE, &inverse[0][0]);
         glUniform1f(glGetUniformLocation(program, "restitution"), collision->restitution);
+    } else if (planes) {
+        std::vector<glm::vec3> mins, maxs;
+        for (const ParticleCollider& b : planes->boxes) mins.push_back(b.min), maxs.push_back(b.max);
+        glUniform1i(glGetUniformLocation(program, "BoxCount"), GLint(planes->boxes.size()));
+        if (!mins.empty()) {
+            glUniform3fv(glGetUniformLocation(program, "BoxMin"), GLsizei(mins.size()), &mins[0][0]);
+            glUniform3fv(glGetUniformLocation(program, "BoxMax"), GLsizei(maxs.size()), &maxs[0][0]);
+        }
+        glUniform1f(glGetUniformLocation(program, "restitution"), planes->restitution);
     }
     glBindVertexArray(vertexArrays_[current_]);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, state_[1 - current_]);
@@ -115,6 +127,7 @@ void GpuParticleSystem::simulate(double dt, const DepthCollision* collision) {
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
     glBindVertexArray(GLuint(lessonVertexArray));
     current_ = 1 - current_;
+    return "";
 }
 
 std::vector<GpuParticleSystem::Run> GpuParticleSystem::liveRuns() const {

@@ -35,10 +35,16 @@ public:
         glm::mat4 viewProjection{1.0f};
         float restitution = 0.5f;
     };
+    // --collide planes: solid boxes (at most 8), as ParticleSystem::collide takes them.
+    struct PlaneCollision {
+        std::vector<ParticleCollider> boxes;
+        float restitution = 0.5f;
+    };
     // One frame: the CPU spawns what dt is due into the ring's next slots (uploaded where they
     // go), then the GPU steps every slot by dt, clamped as ParticleSystem clamps it (and, given
-    // a collision, bounces them off the depths; texture unit 1 is used for them).
-    void simulate(double dt, const DepthCollision* collision = nullptr);
+    // a collision, bounces them off the depths, texture unit 1 being used for them, or off the
+    // boxes). "" or why it cannot (too many boxes).
+    std::string simulate(double dt, const DepthCollision* depth = nullptr, const PlaneCollision* planes = nullptr);
     void setRate(double rate) { spawner_.setRate(rate); }
     void setGravity(float gravity) { gravity_ = gravity; }
 
@@ -66,7 +72,7 @@ private:
         float life;  // what the shader's life of each of them is now
     };
     std::deque<Batch> batches_;  // oldest first
-    GLuint program_ = 0, collideProgram_ = 0, state_[2] = {0, 0}, color_ = 0, vertexArrays_[2] = {0, 0};
+    GLuint program_ = 0, collideProgram_ = 0, planesProgram_ = 0, state_[2] = {0, 0}, color_ = 0, vertexArrays_[2] = {0, 0};
     int current_ = 0;
     uint64_t spawned_ = 0;
 };

@@ -3,7 +3,7 @@
 #  1. the default build: unit, render (egl + osmesa goldens), first-principles, stability, window;
 #  2. the asan preset (clang, AddressSanitizer + UndefinedBehaviorSanitizer + LeakSanitizer): the
 #     same suite again but for the render cases in a window (label window-case) and the osmesa
-#     runs of each lesson's later cases (label osmesa-variant), plus the
+#     runs of each lesson's later cases (label osmesa-variant) and of the headless checks, plus the
 #     libFuzzer targets for a fixed number of inputs each.
 # Extra arguments go to both ctest runs (e.g. -R tutorial16).
 set -euo pipefail
@@ -18,8 +18,9 @@ for preset in default asan; do
   else
     # The render cases in a window add nothing under the sanitizers that their headless runs
     # and window_checks (which drive the window code) do not: they run in the default build only.
-    # So do the osmesa runs of a lesson's later cases: the lesson code is the egl run's, and each
-    # lesson's first case still drives the osmesa context (tests/render/CMakeLists.txt).
-    ctest --preset "$preset" --label-exclude 'window-case|osmesa-variant' "$@"
+    # So do the osmesa runs of a lesson's later cases and the osmesa instances of the headless
+    # first-principles checks: the lesson code is the egl run's, and each lesson's first case
+    # still drives the osmesa context (tests/render/CMakeLists.txt).
+    ctest --preset "$preset" --label-exclude 'window-case|osmesa-variant' -E '^Headless/.*/"osmesa"$' "$@"
   fi
 done

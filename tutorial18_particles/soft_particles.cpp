@@ -25,6 +25,16 @@ std::string SceneDepth::ensure(int w, int h) {
     return "";
 }
 
+const std::vector<float>& SceneDepth::read() {
+    depths.resize(size_t(width) * size_t(height));
+    GLint previous = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depths.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+    return depths;
+}
+
 void SceneDepth::destroy() {
     glDeleteFramebuffers(1, &framebuffer);
     glDeleteTextures(1, &depthTexture);

@@ -1,4 +1,4 @@
-// Going further (--soft on): soft particles. (--collide depth reads the same texture.) Where a particle cuts into the yard's floor or a box,
+// Going further (--soft on): soft particles. (--collide depth reads the same depths.) Where a particle cuts into the yard's floor or a box,
 // the text's particles end in a hard line; soft ones fade out as they come within --soft-distance
 // of the geometry behind them, which needs that geometry's depth in a texture. It is drawn there
 // by a depth pass of its own (pass particles.scene_depth: the yard again, 36 triangles, into a
@@ -9,6 +9,7 @@
 #include <GL/glew.h>
 
 #include <string>
+#include <vector>
 
 struct SceneDepth {
     GLuint framebuffer = 0, depthTexture = 0;
@@ -17,5 +18,9 @@ struct SceneDepth {
     // A depth texture of width x height behind the framebuffer, remade when the size changes;
     // "" or why it could not be.
     std::string ensure(int w, int h);
+    // The depths read back to the CPU (--collide depth with --sim cpu), rows bottom first.
+    const std::vector<float>& read();
     void destroy();
+
+    std::vector<float> depths;
 };

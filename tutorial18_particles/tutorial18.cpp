@@ -225,52 +225,80 @@ struct Yard {
     }
 };
 
-// The tight particle (--particle-mesh tight): particle.mesh's polygon, if it holds every texel of
-// the texture that has any alpha (read back from level 0), as a fan about the quad's centre; else
-// the quad, and why. What it leaves out was transparent: the picture is the quad's.
-static GLsizei tightMesh(GLuint Texture, GLuint& buffer) {
-    std::string path = ogl::findResourceOrComplain("particle.mesh"), text, error;
-    ogl::ParticleMesh mesh;
-    if (path.empty() || !ogl::readFile(path, text, error) || !ogl::parseParticleMesh(text, path, mesh, error)) {
-        if (!error.empty()) std::fprintf(stderr, "%s\n", error.c_str());
-        std::fprintf(stderr, "--particle-mesh tight: no mesh, drawing quads\n");
-        return 0;
-    }
-    GLint width = 0, height = 0;
-    glBindTexture(GL_TEXTURE_2D, Texture);
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &height);
-    std::vector<uint8_t> rgba(size_t(width) * size_t(height) * 4);
-    GLint pack = 0;
-    glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    glPixelStorei(GL_PACK_ALIGNMENT, pack);
-    if (!ogl::meshCoversTexels(mesh, rgba, width, height, error)) {
-        std::fprintf(stderr, "%s: does not cover particle.DDS: %s; drawing quads\n", path.c_str(), error.c_str());
-        return 0;
-    }
-    // Each corner with the quad's corner in its quadrant: where the shader needs the quad, the fan
-    // of those is the quad (and zero-area triangles). So a corner in every quadrant, none on an axis.
-    std::vector<GLfloat> corners;
-    int quadrants[4] = {0, 0, 0, 0};
-    for (glm::vec2 c : mesh.corners) {
-        glm::vec2 p = c - glm::vec2(0.5f);
-        if (p.x == 0 || p.y == 0) quadrants[0] = -100;
-        else quadrants[(p.x > 0 ? 1 : 0) + (p.y > 0 ? 2 : 0)]++;
-        corners.insert(corners.end(), {p.x, p.y, p.x > 0 ? 0.5f : -0.5f, p.y > 0 ? 0.5f : -0.5f});
-    }
-    if (*std::min_element(quadrants, quadrants + 4) < 1) {
-        std::fprintf(stderr, "%s: needs a corner in each quadrant of the quad; drawing quads\n", path.c_str());
-        return 0;
-    }
-    buffer = makeBuffer(GLsizeiptr(corners.size() * sizeof(GLfloat)), corners.data(), GL_STATIC_DRAW);
-    return GLsizei(mesh.corners.size());
-}
+// The tight particle (--particle-mesh tight): particle.mesh's polygons, one for each of the
+// texture's finest mip levels, each checked against the texels with alpha of its level and the
+// finer ones (read back), so what they leave out is transparent: the picture is the quad's. The
+// shader picks a particle's polygon by the coarsest level its size on screen reads; coarser than
+// the last, the quad. Each corner goes in the fan with the quad's corner of its quadrant, which
+// the shader takes there (a fan with zero-area triangles). 0 corners: quads, and why on stderr.
+struct TightParticle {
+    GLsizei cornerCount = 0;
+    GLint levels = 0, textureMaxLevel = 0;
+    std::vector<GLfloat> corners;  // levels x cornerCount corners, x y about the quad's centre
+    GLuint quadCorners = 0;        // the fan's attribute 0: each corner's quad corner
 
-// The quad's 4 corners for the particle shader: xy the corner drawn, zw the quad's (the same).
+    static constexpr int kMaxLevels = 8;  // TightCorners[] in Particle.vertexshader holds 8 x 8
+
+    void make(GLuint Texture) {
+        std::string path = ogl::findResourceOrComplain("particle.mesh"), text, error;
+        ogl::ParticleMesh mesh;
+        if (path.empty() || !ogl::readFile(path, text, error) || !ogl::parseParticleMesh(text, path, mesh, error)) {
+            if (!error.empty()) std::fprintf(stderr, "%s\n", error.c_str());
+            std::fprintf(stderr, "--particle-mesh tight: no mesh, drawing quads\n");
+            return;
+        }
+        glBindTexture(GL_TEXTURE_2D, Texture);
+        GLint pack = 0;
+        glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        const int used = std::min(int(mesh.levels.size()), kMaxLevels);
+        for (int level = 0; level < used && error.empty(); ++level) {
+            GLint width = 0, height = 0;
+            glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &width);
+            glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT, &height);
+            if (width == 0 || height == 0) {
+                error = "particle.DDS has no mip level " + std::to_string(level);
+                break;
+            }
+            std::vector<uint8_t> rgba(size_t(width) * size_t(height) * 4);
+            glGetTexImage(GL_TEXTURE_2D, level, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+            for (int polygon = level; polygon < used && error.empty(); ++polygon)  // every polygon that serves it
+                if (!ogl::polygonCoversTexels(mesh.levels[size_t(polygon)], rgba, width, height, error))
+                    error = "level " + std::to_string(polygon) + "'s polygon, particle.DDS level " + std::to_string(level) +
+                            ": " + error;
+        }
+        glPixelStorei(GL_PACK_ALIGNMENT, pack);
+        // Level by level, x y about the centre; each corner in the same quadrant on every level, none
+        // on an axis.
+        const std::vector<glm::vec2>& first = mesh.levels[0];
+        for (int level = 0; level < used && error.empty(); ++level)
+            for (size_t i = 0; i < first.size(); ++i) {
+                glm::vec2 p = first[i] - glm::vec2(0.5f), q = mesh.levels[size_t(level)][i] - glm::vec2(0.5f);
+                if (q.x * p.x <= 0 || q.y * p.y <= 0)
+                    error = "corner " + std::to_string(i) + " of level " + std::to_string(level) + " is on an axis or in another quadrant";
+                corners.insert(corners.end(), {q.x, q.y});
+            }
+        if (!error.empty()) {
+            std::fprintf(stderr, "%s: does not fit particle.DDS: %s; drawing quads\n", path.c_str(), error.c_str());
+            corners.clear();
+            return;
+        }
+        std::vector<GLfloat> quad;
+        for (glm::vec2 c : first) quad.insert(quad.end(), {c.x > 0.5f ? 0.5f : -0.5f, c.y > 0.5f ? 0.5f : -0.5f});
+        quadCorners = makeBuffer(GLsizeiptr(quad.size() * sizeof(GLfloat)), quad.data(), GL_STATIC_DRAW);
+        cornerCount = GLsizei(first.size());
+        levels = used;
+        glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, &textureMaxLevel);
+    }
+    void destroy() {
+        glDeleteBuffers(1, &quadCorners);
+        *this = TightParticle();
+    }
+};
+
+// The quad's 4 corners, a triangle strip, for the particle shader.
 static const GLfloat g_particle_quad_data[] = {
-    -0.5f, -0.5f, -0.5f, -0.5f,  0.5f, -0.5f, 0.5f, -0.5f,  -0.5f, 0.5f, -0.5f, 0.5f,  0.5f, 0.5f, 0.5f, 0.5f,
+    -0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f,
 };
 
 // The second half: the fountain.
@@ -284,8 +312,7 @@ struct Particles {
     GLuint programID = 0, Texture = 0, particleTexture = 0, atlasTexture = 0;
     GLuint billboard_vertex_buffer = 0, particles_position_buffer = 0, particles_color_buffer = 0;
     GLuint particles_age_buffer = 0;  // --animate on: one age a particle
-    GLuint tight_vertex_buffer = 0;
-    GLsizei tightCorners = 0;  // 0: no tight mesh, the quad is drawn
+    TightParticle tightParticle;  // --particle-mesh tight (its corners 0: the quad is drawn)
     Yard yard;                 // --scene yard, made when first asked for
     SceneDepth sceneDepth;     // --soft on in the yard: the yard's depth in a texture
     GLuint CameraRight_worldspace_ID, CameraUp_worldspace_ID, ViewProjMatrixID, TextureID, ViewportHeightID;
@@ -335,7 +362,7 @@ struct Particles {
         particles_color_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
         particles_age_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
 
-        tightCorners = tightMesh(particleTexture, tight_vertex_buffer);
+        tightParticle.make(particleTexture);
 
         // The attributes, once: the VAO keeps them, and orphaning keeps the buffers' names
         // (attribute 0, the corners, is set where --particle-mesh picks them).
@@ -410,10 +437,10 @@ struct Particles {
         }
         ogl::ParticleSort sort = ogl::ParticleSort::Fast;
         ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
-        const bool animate = !gpuSim && app.knob("animate") == "on";  // the ages are the CPU's
+        const bool animate = app.knob("animate") == "on";
         const bool inYard = app.knob("scene") == "yard";
         const bool soft = inYard && app.knob("soft") == "on";  // the fountain alone meets nothing
-        const bool depthCollide = gpuSim && inYard && app.knob("collide") == "depth";
+        const bool depthCollide = inYard && app.knob("collide") == "depth";
         if (app.changed({"variant", "animate", "soft", "scene", "sim"}) && !pickProgram(app, animate, soft)) {
             app.fail("cannot set up --animate " + app.knob("animate") + " --soft " + app.knob("soft"));
             return false;
@@ -447,7 +474,7 @@ struct Particles {
             glBindFramebuffer(GL_FRAMEBUFFER, app.screenFramebuffer());
         }
 
-        if (gpuSim) return drawSimulatedOnGpu(app, ViewMatrix, ViewProjectionMatrix, delta, inYard, soft, depthCollide);
+        if (gpuSim) return drawSimulatedOnGpu(app, ViewMatrix, ViewProjectionMatrix, delta, inYard, soft, depthCollide, animate);
 
         // Nothing alive and nothing to spawn: no particle work at all.
         bool idle = true;
@@ -462,6 +489,12 @@ struct Particles {
             auto pass = app.pass("particles.collide");
             for (auto& container : ParticlesContainers)
                 container->collide(delta, kYardBoxes, float(app.knobNumber("restitution")));
+        } else if (depthCollide) {  // the depths read back, each particle tested against them
+            auto pass = app.pass("particles.collide");
+            ogl::ParticleSystem::SceneDepths scene{sceneDepth.read().data(), sceneDepth.width, sceneDepth.height,
+                                                   ViewProjectionMatrix};
+            for (auto& container : ParticlesContainers)
+                container->collideWithDepths(delta, scene, float(app.knobNumber("restitution")));
         }
         for (auto& container : ParticlesContainers) ParticlesCount += container->ParticlesCount();
         if (ParticlesCount == 0) return true;
@@ -515,10 +548,9 @@ struct Particles {
         // fragments for the same picture, the fountain's cost being its fragments.
         // (The atlas's frames are not particle.DDS: the mesh was made for that, so animated
         // particles are quads.)
-        const bool tight = !animate && app.knob("particle-mesh") == "tight" && tightCorners > 0;
-        glBindBuffer(GL_ARRAY_BUFFER, tight ? tight_vertex_buffer : billboard_vertex_buffer);
-        glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);
-        useProgram(app, ViewMatrix, ViewProjectionMatrix, soft);
+        const bool tight = !animate && app.knob("particle-mesh") == "tight" && tightParticle.cornerCount > 0;
+        useProgram(app, ViewMatrix, ViewProjectionMatrix, soft, tight);
+        glUniform2f(glGetUniformLocation(programID, "AgeFromAttribute"), 1.0f, 0.0f);  // the ages themselves
         // ParticlesCount instances of the 4-vertex strip: like that many glDrawArrays, but faster.
         // With one container a system, one draw each, its instances where its upload put them.
         GLintptr first = 0;
@@ -532,7 +564,7 @@ struct Particles {
                 glBindBuffer(GL_ARRAY_BUFFER, particles_age_buffer);
                 glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, (void*)(first * GLintptr(sizeof(GLfloat))));
             }
-            if (n > 0 && tight) glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, tightCorners, n);
+            if (n > 0 && tight) glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, tightParticle.cornerCount, n);
             else if (n > 0) glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, n);
             first += n;
         }
@@ -542,9 +574,20 @@ struct Particles {
         return true;
     }
 
-    // The particle program with this frame's camera (and the yard's depth, --soft).
-    void useProgram(ogl::App& app, const glm::mat4& ViewMatrix, const glm::mat4& ViewProjectionMatrix, bool soft) {
+    // The particle program with this frame's camera (the yard's depth, --soft), and its corners:
+    // the quad's, or the tight particle's.
+    void useProgram(ogl::App& app, const glm::mat4& ViewMatrix, const glm::mat4& ViewProjectionMatrix, bool soft,
+                    bool tight) {
+        glBindBuffer(GL_ARRAY_BUFFER, tight ? tightParticle.quadCorners : billboard_vertex_buffer);
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, (void*)0);
         glUseProgram(programID);
+        glUniform1i(glGetUniformLocation(programID, "TightLevels"), tight ? tightParticle.levels : 0);
+        if (tight) {
+            glUniform1i(glGetUniformLocation(programID, "TightCornerCount"), tightParticle.cornerCount);
+            glUniform1i(glGetUniformLocation(programID, "TextureMaxLevel"), tightParticle.textureMaxLevel);
+            glUniform2fv(glGetUniformLocation(programID, "TightCorners"), GLsizei(tightParticle.corners.size() / 2),
+                         tightParticle.corners.data());
+        }
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, Texture);
         glUniform1i(TextureID, 0);
@@ -566,9 +609,10 @@ struct Particles {
     // live runs are drawn straight from the buffer the pass wrote, never read back. Blending is
     // additive (GL_ONE): a sum does not depend on the order, so nothing needs sorting; what it
     // costs in accuracy against the sorted CPU fountain is measured (README). Collisions here are
-    // against the depths the camera sees (--collide depth); the planes and atlas frames are the CPU's.
+    // off the yard's boxes (--collide planes) or the depths the camera sees (--collide depth), in
+    // the same transform feedback pass.
     bool drawSimulatedOnGpu(ogl::App& app, const glm::mat4& ViewMatrix, const glm::mat4& ViewProjectionMatrix,
-                            double delta, bool inYard, bool soft, bool depthCollide) {
+                            double delta, bool inYard, bool soft, bool depthCollide, bool animate) {
         gpuContainer.setRate(app.knobNumber("rate"));
         gpuContainer.setGravity(float(app.knobNumber("gravity")));
         if (gpuContainer.ParticlesCount() == 0 && app.knobNumber("rate") == 0) return true;
@@ -578,7 +622,13 @@ struct Particles {
             collision.depthTexture = sceneDepth.depthTexture;
             collision.viewProjection = ViewProjectionMatrix;
             collision.restitution = float(app.knobNumber("restitution"));
-            gpuContainer.simulate(delta, depthCollide ? &collision : nullptr);
+            ogl::GpuParticleSystem::PlaneCollision planes{kYardBoxes, collision.restitution};
+            const bool planeCollide = inYard && app.knob("collide") == "planes";
+            std::string error = gpuContainer.simulate(delta, depthCollide ? &collision : nullptr, planeCollide ? &planes : nullptr);
+            if (!error.empty()) {
+                app.fail(error);
+                return false;
+            }
         }
         if (gpuContainer.ParticlesCount() == 0) return true;
         auto pass = app.fragmentCountingPass("particles.draw");
@@ -586,17 +636,20 @@ struct Particles {
         glBlendFunc(GL_SRC_ALPHA, GL_ONE);
         if (!inYard) glDisable(GL_DEPTH_TEST);
         glDepthMask(GL_FALSE);
-        const bool tight = app.knob("particle-mesh") == "tight" && tightCorners > 0;
-        glBindBuffer(GL_ARRAY_BUFFER, tight ? tight_vertex_buffer : billboard_vertex_buffer);
-        glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);
-        useProgram(app, ViewMatrix, ViewProjectionMatrix, soft);
+        const bool tight = !animate && app.knob("particle-mesh") == "tight" && tightParticle.cornerCount > 0;
+        useProgram(app, ViewMatrix, ViewProjectionMatrix, soft, tight);
+        // --animate: the age from each slot's remaining life, which the state holds after x y z size
+        // and the speed: age = 1 - life / kParticleLife.
+        glUniform2f(glGetUniformLocation(programID, "AgeFromAttribute"), -1.0f / ogl::kParticleLife, 1.0f);
         for (ogl::GpuParticleSystem::Run run : gpuContainer.liveRuns()) {
             glBindBuffer(GL_ARRAY_BUFFER, gpuContainer.stateBuffer());
             glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, ogl::GpuParticleSystem::kStride,
                                   (void*)(GLintptr(run.first) * ogl::GpuParticleSystem::kStride));
+            glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, ogl::GpuParticleSystem::kStride,
+                                  (void*)(GLintptr(run.first) * ogl::GpuParticleSystem::kStride + 7 * GLintptr(sizeof(GLfloat))));
             glBindBuffer(GL_ARRAY_BUFFER, gpuContainer.colorBuffer());
             glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)(GLintptr(run.first) * 4));
-            if (tight) glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, tightCorners, run.count);
+            if (tight) glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, tightParticle.cornerCount, run.count);
             else glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, run.count);
         }
         // The CPU path's pointers back (its buffers, from their start) and its blending.
@@ -604,6 +657,8 @@ struct Particles {
         glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void*)0);
         glBindBuffer(GL_ARRAY_BUFFER, particles_color_buffer);
         glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, (void*)0);
+        glBindBuffer(GL_ARRAY_BUFFER, particles_age_buffer);
+        glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, (void*)0);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         glDepthMask(GL_TRUE);
         glEnable(GL_DEPTH_TEST);
@@ -617,9 +672,9 @@ struct Particles {
             glVertexAttribDivisor(GLuint(attribute), 0);
             glDisableVertexAttribArray(GLuint(attribute));
         }
-        for (GLuint buffer : {billboard_vertex_buffer, particles_position_buffer, particles_color_buffer, tight_vertex_buffer,
-                              particles_age_buffer})
+        for (GLuint buffer : {billboard_vertex_buffer, particles_position_buffer, particles_color_buffer, particles_age_buffer})
             glDeleteBuffers(1, &buffer);
+        tightParticle.destroy();
         particleShaders.deleteAll();
         for (GLuint texture : {particleTexture, atlasTexture}) glDeleteTextures(1, &texture);
         yard.destroy();
@@ -654,8 +709,8 @@ int main(int argc, char** argv) {
                                     {"fountain", "yard"}),
                   ogl::Knob::choice("collide", "none",
                                     "particles in the yard: none; planes (they bounce off the floor's and the "
-                                    "boxes' faces, on the CPU: --sim cpu); depth (off the depths the camera sees, "
-                                    "on the GPU: --sim gpu)",
+                                    "boxes' faces); depth (off the depths the camera sees, read back to the CPU "
+                                    "with --sim cpu)",
                                     {"none", "planes", "depth"}),
                   ogl::Knob::number("restitution", 0.5, "particles: the speed across a face kept at a bounce", 0, 1),
                   ogl::Knob::integer("systems", 1, "particles: that many fountains, tinted, side by side and one "
@@ -669,8 +724,7 @@ int main(int argc, char** argv) {
                   ogl::Knob::choice("sim", "cpu",
                                     "particles: cpu (the text's), or gpu: transform feedback steps them between two "
                                     "buffers, spawning stays on the CPU; drawn unsorted with additive blending "
-                                    "(no --collide planes, --sort or --animate there; --systems share the one "
-                                    "container)",
+                                    "(so --sort is not used there; --systems share the one container)",
                                     {"cpu", "gpu"}),
                   ogl::Knob::choice("soft", "off",
                                     "particles in the yard: on fades each one out where it comes within "

@@ -188,6 +188,12 @@ size_t belowTheSlab(const ogl::Image& image) {
 }
 }  // namespace
 
+// The median "fragments" of a --benchmark line's particles.draw (GL_SAMPLES_PASSED), or -1.
+long drawFragments(const std::string& output) {
+    size_t at = output.find("\"particles.draw\":{");
+    if (at == std::string::npos || (at = output.find("\"fragments\":", at)) == std::string::npos) return -1;
+    return std::atol(output.c_str() + at + 12);
+}
 // Lesson 18's yard: without collisions the particles fall through the floor and show below its
 // slab; with --collide planes none is ever below it, so under the slab (the picture's bottom rows,
 // below the slab's front edge) there is only the clear colour. The collision pass runs only then.
@@ -203,6 +209,33 @@ TEST(Lesson, ParticlesInTheYardStayAboveTheFloorOnlyWhenTheyCollide) {
     LessonRun inYard = runCommand(stats + " --scene yard --collide planes");
     EXPECT_FALSE(contains(fountain.output, "particles.collide")) << fountain.output;
     EXPECT_TRUE(contains(inYard.output, "particles.collide")) << inYard.output;
+}
+
+// Lesson 18's tight particle (--particle-mesh tight, the default) against the text's quad: the
+// same picture within the goldens' tolerance (what it leaves out is transparent), with a third
+// fewer fragments drawn, counted by GL_SAMPLES_PASSED: from the default pose, where most particles
+// are a few pixels to tens of pixels tall, and from inside the fountain, where many are larger
+// than their texture. (llvmpipe runs the fragment work on 2 cores here: the frame time follows,
+// measured by scripts/accuracy-sweep.sh, not here.)
+TEST(Lesson, TheTightParticleDrawsTheQuadsPictureWithAThirdFewerFragments) {
+    for (const char* pose : {"", " --camera 0,4,-14,180,-5"}) {
+        const std::string run = lessonPath("tutorial18_particles") + " --backend egl --size 512x384 --rate 30000 --dt 0.05" +
+                                " --benchmark --frames 60 --warmup 59" + pose;
+        LessonRun quad = runCommand(run + " --particle-mesh quad --screenshot " + tempPath("quad.png"));
+        LessonRun tight = runCommand(run + " --particle-mesh tight --screenshot " + tempPath("tight.png"));
+        ASSERT_EQ(quad.exitCode, 0) << quad.output;
+        ASSERT_EQ(tight.exitCode, 0) << tight.output;
+        ogl::Image quadImage, tightImage;
+        std::string error;
+        ASSERT_TRUE(ogl::readPNG(tempPath("quad.png"), quadImage, error)) << error;
+        ASSERT_TRUE(ogl::readPNG(tempPath("tight.png"), tightImage, error)) << error;
+        ogl::ImageDiff d = ogl::compareImages(quadImage, tightImage, 8);
+        EXPECT_TRUE(d.sameSize);
+        EXPECT_LE(d.failing, size_t(quadImage.width * quadImage.height) / 1000) << pose << ": PSNR " << d.psnr;
+        const long quadFragments = drawFragments(quad.output), tightFragments = drawFragments(tight.output);
+        ASSERT_GT(quadFragments, 100000) << quad.output;
+        EXPECT_LE(double(tightFragments), 0.7 * double(quadFragments)) << pose << ": " << tightFragments << " of " << quadFragments;
+    }
 }
 
 // Lesson 18's soft particles from first principles. With --restitution 0 the particles that fall
@@ -271,7 +304,7 @@ TEST(Lesson, SoftParticlesMeetTheFloorWithoutAStep) {
 // are drawn last, over the blue ones; sorted alone and drawn one system after the other
 // (separate), the far blue system comes last and covers the near red one: the picture is bluer.
 TEST(Lesson, SeparateSystemsDrawTheFarOneOverTheNearOne) {
-    const std::string flags = "--systems 2 --rate 9000 --dt 0.05 --frames 80 --camera 3,3,-6,190,6";
+    const std::string flags = "--systems 2 --rate 20000 --dt 0.05 --frames 80 --camera 3,3,-6,190,6";
     LessonRun shared = renderLesson("tutorial18_particles", "egl", flags);
     LessonRun separate = renderLesson("tutorial18_particles", "egl", flags + " --container separate");
     for (const LessonRun* r : {&shared, &separate}) ASSERT_EQ(r->exitCode, 0) << r->output;
@@ -318,17 +351,57 @@ TEST(Lesson, GpuSimulationRunsOnlyItsOwnPassAndAddsLight) {
     EXPECT_GT(brighter, sorted.image.rgb.size() / 20) << "it brightens where they overlap";
 }
 
-// --collide depth (--sim gpu): the particles bounce off what the camera sees, in the yard's depth
-// drawn into a texture. Falling on the floor's top, in view, they bounce as with --collide planes:
-// none shows below the slab, where without it they fall through. The depth pass runs for it.
-TEST(Lesson, GpuParticlesBounceOffTheDepthsTheCameraSees) {
-    const std::string yard = "--scene yard --rate 6000 --dt 0.05 --frames 110 --sim gpu";
-    LessonRun through = renderLesson("tutorial18_particles", "egl", yard);
-    LessonRun bounced = renderLesson("tutorial18_particles", "egl", yard + " --collide depth");
-    for (const LessonRun* r : {&through, &bounced}) ASSERT_EQ(r->exitCode, 0) << r->output;
+// --collide depth: the particles bounce off what the camera sees, in the yard's depth drawn into a
+// texture (read back to the CPU with --sim cpu, read by the transform feedback pass with --sim
+// gpu). Falling on the floor's top, in view, they bounce as with --collide planes: none shows below
+// the slab, where without it they fall through. --collide planes on the GPU too. The depth pass
+// runs for depth collisions only; on the CPU the collision pass does, on the GPU none (its pass
+// collides).
+TEST(Lesson, ParticlesBounceOffTheDepthsTheCameraSeesAndOffTheBoxesOnTheGpu) {
+    const std::string yard = "--scene yard --rate 6000 --dt 0.05 --frames 110";
+    LessonRun through = renderLesson("tutorial18_particles", "egl", yard + " --sim gpu");
+    LessonRun gpuDepth = renderLesson("tutorial18_particles", "egl", yard + " --sim gpu --collide depth");
+    LessonRun cpuDepth = renderLesson("tutorial18_particles", "egl", yard + " --collide depth");
+    LessonRun gpuPlanes = renderLesson("tutorial18_particles", "egl", yard + " --sim gpu --collide planes");
+    for (const LessonRun* r : {&through, &gpuDepth, &cpuDepth, &gpuPlanes}) ASSERT_EQ(r->exitCode, 0) << r->output;
     EXPECT_GT(belowTheSlab(through.image), 100u) << "particles fell through the floor";
-    EXPECT_EQ(belowTheSlab(bounced.image), 0u) << "none below the floor";
-    LessonRun stats = runCommand(lessonPath("tutorial18_particles") +
-                                 " --backend egl --size 64x64 --stats --frames 3 --scene yard --sim gpu --collide depth");
-    EXPECT_TRUE(contains(stats.output, "particles.scene_depth")) << stats.output;
+    EXPECT_EQ(belowTheSlab(gpuDepth.image), 0u) << "none below the floor, --sim gpu --collide depth";
+    EXPECT_EQ(belowTheSlab(cpuDepth.image), 0u) << "none below the floor, --sim cpu --collide depth";
+    EXPECT_EQ(belowTheSlab(gpuPlanes.image), 0u) << "none below the floor, --sim gpu --collide planes";
+    const std::string stats = lessonPath("tutorial18_particles") + " --backend egl --size 64x64 --stats --frames 3 --scene yard";
+    LessonRun gpu = runCommand(stats + " --sim gpu --collide depth"), cpu = runCommand(stats + " --collide depth");
+    LessonRun planes = runCommand(stats + " --sim gpu --collide planes");
+    EXPECT_TRUE(contains(gpu.output, "particles.scene_depth")) << gpu.output;
+    EXPECT_FALSE(contains(gpu.output, "particles.collide")) << gpu.output;
+    EXPECT_TRUE(contains(cpu.output, "particles.scene_depth")) << cpu.output;
+    EXPECT_TRUE(contains(cpu.output, "particles.collide")) << cpu.output;
+    EXPECT_FALSE(contains(planes.output, "particles.scene_depth")) << planes.output;
+}
+
+// --animate on with --sim gpu: each particle's atlas frame comes from its remaining life in the
+// GPU's state. The positions are the CPU's (GpuParticles.SameLivePositionsAsTheCpuWithinRounding),
+// so where the particles cover the picture (any channel 4/255 off the background; the blending,
+// additive or sorted, changes only how bright) is where the CPU's animated ones do, within the
+// edges of faint puffs; particle.DDS's unanimated disc covers a different footprint.
+TEST(Lesson, GpuParticlesPickTheAtlasFrameOfTheirAgeAsTheCpuDoes) {
+    const std::string flags = "--rate 9000 --dt 0.05 --frames 80";
+    LessonRun cpu = renderLesson("tutorial18_particles", "egl", flags + " --animate on --sort none");
+    LessonRun gpu = renderLesson("tutorial18_particles", "egl", flags + " --animate on --sim gpu");
+    LessonRun plain = renderLesson("tutorial18_particles", "egl", flags + " --sim gpu");
+    for (const LessonRun* r : {&cpu, &gpu, &plain}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    auto covered = [](const ogl::Image& image, int x, int y) {
+        const uint8_t* p = image.at(x, y);
+        return std::max({std::abs(p[0] - 0), std::abs(p[1] - 0), std::abs(p[2] - 102)}) > 3;
+    };
+    auto mismatch = [&](const ogl::Image& a, const ogl::Image& b) {
+        size_t either = 0, one = 0;
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x) {
+                bool ca = covered(a, x, y), cb = covered(b, x, y);
+                either += ca || cb, one += ca != cb;
+            }
+        return double(one) / double(std::max<size_t>(either, 1));
+    };
+    EXPECT_LT(mismatch(gpu.image, cpu.image), 0.06) << "the same frames where the same particles are";
+    EXPECT_GT(mismatch(plain.image, cpu.image), 0.08) << "the test tells frames apart";
 }

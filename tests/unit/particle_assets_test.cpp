@@ -1,10 +1,12 @@
 // Lesson 18's generated textures, decoded with common/texture's DDS reader: particle.DDS is a soft
-// white disc with alpha falling to 0 at its rim, ExampleBillboard.DDS a health-bar frame.
+// white disc with alpha falling to 0 at its rim (and particle.mesh its tight polygons),
+// ExampleBillboard.DDS a health-bar frame.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/particles.hpp"
 #include "common/texture.hpp"
 
 namespace {
@@ -25,14 +28,21 @@ struct Decoded {
     const uint8_t* at(int x, int y) const { return &rgba[(size_t(y) * size_t(dds.width) + size_t(x)) * 4]; }
 };
 
-bool generateAndDecode(const std::string& name, Decoded& out, std::string& error) {
+// The bytes of `name` as tools/assetgen writes it.
+bool generate(const std::string& name, std::vector<uint8_t>& bytes, std::string& error) {
     fs::path dir = fs::temp_directory_path() / ("ogl_particle_assets_" + std::to_string(getpid()));
     std::string cmd = "'" + std::string(OGL_BUILD_DIR) + "/tools/assetgen' --out '" + dir.string() + "' " + name +
                       " >/dev/null 2>&1";
     if (std::system(cmd.c_str()) != 0) return error = "assetgen failed: " + cmd, false;
     std::ifstream in(dir / name, std::ios::binary);
-    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     fs::remove_all(dir);
+    return true;
+}
+
+bool generateAndDecode(const std::string& name, Decoded& out, std::string& error) {
+    std::vector<uint8_t> bytes;
+    if (!generate(name, bytes, error)) return false;
     if (!ogl::decodeDDS(bytes.data(), bytes.size(), out.dds, error)) return false;
     const ogl::DdsImage::Level& top = out.dds.levels[0];
     // decodeDDS hands back GL row order (bottom first); decompressDXT keeps the blocks' order.
@@ -50,15 +60,18 @@ TEST(ParticleAssets, ParticleIsAWhiteDiscWhoseAlphaFallsSmoothlyToZeroAtTheRim) 
     EXPECT_EQ(d.dds.format, ogl::DdsImage::Format::DXT5);
     ASSERT_EQ(d.dds.width, 64);
     ASSERT_EQ(d.dds.height, 64);
-    EXPECT_EQ(d.dds.levels.size(), 7u) << "a full mip chain";
+    EXPECT_EQ(d.dds.levels.size(), 3u) << "64x64 to 16x16: the tight particle's levels";
     EXPECT_GE(d.at(31, 31)[3], 245);
     for (int corner : {0, 63}) {
         EXPECT_EQ(d.at(corner, corner)[3], 0);
         EXPECT_EQ(d.at(corner, 63 - corner)[3], 0);
     }
-    EXPECT_EQ(d.at(0, 32)[3], 0) << "0 at the rim";
-    // Halfway out, (1 - r²)² = 0.5625 (DXT5's alpha ramp is within about 1/14 of it).
-    EXPECT_NEAR(d.at(48, 32)[3], 0.5625 * 255, 18);
+    EXPECT_EQ(d.at(0, 32)[3], 0);
+    EXPECT_EQ(d.at(32 + 23, 32)[3], 0) << "0 beyond the rim, 0.34 of the side from the centre";
+    EXPECT_GT(d.at(32 + 20, 32)[3], 0) << "inside it";
+    // About halfway out, (1 - r²)^1.5 (DXT5's alpha ramp is within about 1/14 of it).
+    const double r = (42.5 - 32) / (0.34 * 64);
+    EXPECT_NEAR(d.at(42, 32)[3], std::pow(1 - r * r, 1.5) * 255, 18);
     int previous = 256;
     for (int x = 32; x < 64; ++x) {  // outward along a radius: never more opaque
         int a = d.at(x, 32)[3];
@@ -68,6 +81,43 @@ TEST(ParticleAssets, ParticleIsAWhiteDiscWhoseAlphaFallsSmoothlyToZeroAtTheRim) 
             for (int c = 0; c < 3; ++c) EXPECT_EQ(d.at(x, 32)[c], 255) << "white, so the tint is the particle's colour";
         }
     }
+}
+
+// particle.mesh against particle.DDS as a renderer gets it, level by level: each polygon holds
+// every texel with alpha (grown by the half texel bilinear filtering reaches) of its level and of
+// the finer ones, which a trilinear read between them takes; and each is at most 70 % of the
+// quad, the fragments it saves. A polygon made for a finer level does not hold a coarser one's.
+TEST(ParticleAssets, TheTightMeshHoldsEveryTexelWithAlphaOfItsLevelAndTheFinerOnesInAtMost70PercentOfTheQuad) {
+    std::vector<uint8_t> ddsBytes, meshBytes;
+    std::string error;
+    ASSERT_TRUE(generate("particle.DDS", ddsBytes, error)) << error;
+    ASSERT_TRUE(generate("particle.mesh", meshBytes, error)) << error;
+    ogl::DdsImage dds;
+    ASSERT_TRUE(ogl::decodeDDS(ddsBytes.data(), ddsBytes.size(), dds, error)) << error;
+    ogl::ParticleMesh mesh;
+    ASSERT_TRUE(ogl::parseParticleMesh(std::string(meshBytes.begin(), meshBytes.end()), "particle.mesh", mesh, error))
+        << error;
+    ASSERT_EQ(mesh.levels.size(), dds.levels.size()) << "a polygon for every level stored";
+    std::vector<std::vector<uint8_t>> texels;
+    for (const ogl::DdsImage::Level& l : dds.levels) {
+        texels.emplace_back();
+        ASSERT_TRUE(ogl::decompressDXT(dds.format, l.bytes.data(), l.bytes.size(), l.width, l.height, texels.back()));
+    }
+    for (size_t polygon = 0; polygon < mesh.levels.size(); ++polygon) {
+        const std::vector<glm::vec2>& p = mesh.levels[polygon];
+        EXPECT_EQ(p.size(), 8u);
+        double area = 0;
+        for (size_t i = 0; i < p.size(); ++i) area += 0.5 * double(p[i].x * p[(i + 1) % p.size()].y - p[(i + 1) % p.size()].x * p[i].y);
+        EXPECT_LE(area, 0.7) << "level " << polygon;
+        for (size_t level = 0; level <= polygon; ++level) {
+            const ogl::DdsImage::Level& l = dds.levels[level];
+            EXPECT_TRUE(ogl::polygonCoversTexels(p, texels[level], l.width, l.height, error))
+                << "level " << polygon << "'s polygon, level " << level << ": " << error;
+        }
+    }
+    const ogl::DdsImage::Level& coarsest = dds.levels.back();
+    EXPECT_FALSE(ogl::polygonCoversTexels(mesh.levels[0], texels.back(), coarsest.width, coarsest.height, error))
+        << "the coarser level's alpha reaches beyond level 0's polygon";
 }
 
 TEST(ParticleAssets, BillboardIsADarkFrameAroundATranslucentInside) {

@@ -490,3 +490,49 @@ TEST(ParticleCollisions, AStepThroughAThinSlabIsCaught) {
     EXPECT_FLOAT_EQ(system.container()[0].pos.y, slab.max.y) << "back on the top face";
     EXPECT_FLOAT_EQ(system.container()[0].speed.y, -0.5f * speed) << "bounced";
 }
+
+// particle.mesh's reader: levels 0, 1, ... in order, as many corners on each, each polygon convex
+// and counter-clockwise, every number in [0,1]; anything else is one line naming file and line.
+TEST(ParticleMesh, ReadsLevelsInOrderAndRejectsWhatAFanCannotDraw) {
+    const std::string square = "0.2 0.2\n0.8 0.2\n0.8 0.8\n0.2 0.8\n";
+    const std::string wider = "0.1 0.1\n0.9 0.1\n0.9 0.9\n0.1 0.9\n";
+    ogl::ParticleMesh mesh;
+    std::string error;
+    ASSERT_TRUE(ogl::parseParticleMesh("# two levels\nlevel 0\n" + square + "level 1\n" + wider, "m", mesh, error)) << error;
+    ASSERT_EQ(mesh.levels.size(), 2u);
+    EXPECT_EQ(mesh.levels[1][2], glm::vec2(0.9f, 0.9f));
+    const struct {
+        std::string text, error;
+    } bad[] = {
+        {"# nothing\n", "m: no \"level 0\""},
+        {square, "m:1: expected \"level 0\" before the corners"},
+        {"level 1\n" + square, "m:1: expected \"level 0\""},
+        {"level 0\n" + square + "level 2\n" + wider, "m:6: expected \"level 1\""},
+        {"level 0\n" + square + "level 1\n0.1 0.1\n0.9 0.1\n0.9 0.9\n", "m:9: level 1 has 3 corners, level 0 4"},
+        {"level 0\n0.2 0.2\n0.8 0.2\n", "m:3: level 0 has 2 corners, expected 3 to 8"},
+        {"level 0\n0.2 0.2\n0.2 0.8\n0.8 0.8\n0.8 0.2\n", "m:5: level 0 is not convex and counter-clockwise at corner 1"},
+        {"level 0\n0.2 0.2\n0.8 0.2\n1.5 0.8\n", "m:4: expected \"u v\" with each in [0,1]"},
+        {"level 0 x\n" + square, "m:1: expected \"level 0\""},
+    };
+    for (const auto& b : bad) {
+        EXPECT_FALSE(ogl::parseParticleMesh(b.text, "m", mesh, error)) << b.text;
+        EXPECT_EQ(error, b.error) << b.text;
+    }
+}
+
+// A texel with alpha is read by bilinear filtering half a texel beyond its square: a polygon that
+// holds only the square itself does not hold it; one with that margin does.
+TEST(ParticleMesh, APolygonHoldsATexelOnlyWithTheHalfTexelBilinearFilteringReaches) {
+    std::vector<uint8_t> rgba(4 * 4 * 4, 0);
+    rgba[(size_t(1) * 4 + 1) * 4 + 3] = 1;  // texel (1,1): u, v in [0.25, 0.5]
+    auto square = [](float lo, float hi) {
+        return std::vector<glm::vec2>{{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}};
+    };
+    std::string error;
+    EXPECT_FALSE(ogl::polygonCoversTexels(square(0.25f, 0.5f), rgba, 4, 4, error));
+    EXPECT_EQ(error, "texel 1,1 (alpha 1) lies outside the polygon");
+    EXPECT_FALSE(ogl::polygonCoversTexels(square(0.13f, 0.62f), rgba, 4, 4, error));
+    EXPECT_TRUE(ogl::polygonCoversTexels(square(0.125f, 0.625f), rgba, 4, 4, error)) << error;
+    rgba[(size_t(1) * 4 + 1) * 4 + 3] = 0;
+    EXPECT_TRUE(ogl::polygonCoversTexels(square(0.4f, 0.45f), rgba, 4, 4, error)) << "nothing with alpha";
+}

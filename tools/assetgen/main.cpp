@@ -80,12 +80,12 @@ Make image(Picture picture, std::vector<uint8_t> (*encode)(const Canvas&), const
     };
 }
 
-Make dds(Picture picture, DxtFormat format) {
-    return [picture, format](Context& ctx, Output& out, std::string& error) {
+Make dds(Picture picture, DxtFormat format, int maxLevels = 0) {
+    return [picture, format, maxLevels](Context& ctx, Output& out, std::string& error) {
         const Canvas* c = picture(ctx, error);
         if (!c) return false;
         uint32_t mips = 0;
-        out.bytes = encodeDDS(*c, format, &mips);
+        out.bytes = encodeDDS(*c, format, &mips, maxLevels);
         out.summary = std::string(dxtName(format)) + ", " + size(*c) + ", " + std::to_string(mips) + " mips";
         return true;
     };
@@ -135,14 +135,14 @@ const std::vector<Asset>& assets() {
         {"specular.DDS", dds([](Context&, std::string&) { return &brickTextures().specular; }, DxtFormat::DXT1)},
         {"Holstein.DDS", dds(holstein, DxtFormat::DXT5)},
         {"particle.DDS", dds([](Context&, std::string&) {
-             static const Canvas c = makeParticle(64);
+             static const Canvas c = makeParticle(kParticleSide);
              return &c;
-         }, DxtFormat::DXT5)},
+         }, DxtFormat::DXT5, kParticleLevels)},
         {"particle_atlas.DDS", dds([](Context&, std::string&) {
              static const Canvas c = makeParticleAtlas(64);
              return &c;
          }, DxtFormat::DXT5)},
-        {"particle.mesh", text([] { return makeParticleMesh(makeParticle(64)); }, "the tight particle's corners")},
+        {"particle.mesh", text([] { return makeParticleMesh(makeParticle(kParticleSide)); }, "the tight particle's corners")},
         {"ExampleBillboard.DDS", dds([](Context&, std::string&) {
              static const Canvas c = makeHealthBar();
              return &c;

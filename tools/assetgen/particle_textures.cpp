@@ -7,16 +7,19 @@
 #include <utility>
 #include <vector>
 
+#include "texture.hpp"
+#include "writers.hpp"
+
 namespace assetgen {
 
 Canvas makeParticle(int size) {
     Canvas c(size, size, Color{255, 255, 255, 0});
-    const float radius = 0.5f * float(size);
+    const float centre = 0.5f * float(size), radius = kParticleRadius * float(size);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
-            float dx = (float(x) + 0.5f - radius) / radius, dy = (float(y) + 0.5f - radius) / radius;
+            float dx = (float(x) + 0.5f - centre) / radius, dy = (float(y) + 0.5f - centre) / radius;
             float r2 = dx * dx + dy * dy;
-            float a = r2 < 1.0f ? (1.0f - r2) * (1.0f - r2) : 0.0f;
+            float a = r2 < 1.0f ? std::pow(1.0f - r2, 1.5f) : 0.0f;
             c.set(x, y, Color{255, 255, 255, uint8_t(std::lround(255.0f * a))});
         }
     return c;
@@ -42,49 +45,43 @@ Canvas makeParticleAtlas(int cell) {
 }
 
 std::string makeParticleMesh(const Canvas& particle) {
-    const int w = particle.width(), h = particle.height();
-    const float cx = 0.5f * float(w), cy = 0.5f * float(h);
-    // The farthest reach, in texels, of any texel with alpha: its square grown by half a texel.
-    float reach = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (particle.get(x, y).a == 0) continue;
-            for (float dx : {float(x) - 0.5f - cx, float(x) + 1.5f - cx})
-                for (float dy : {float(y) - 0.5f - cy, float(y) + 1.5f - cy})
-                    reach = std::max(reach, std::sqrt(dx * dx + dy * dy));
+    // The levels as GL gets them: particle.DDS's bytes (DXT5, its mip chain), decoded again.
+    std::vector<uint8_t> file = encodeDDS(particle, DxtFormat::DXT5, nullptr, kParticleLevels);
+    ogl::DdsImage dds;
+    std::string error;
+    if (!ogl::decodeDDS(file.data(), file.size(), dds, error)) return "# " + error + "\n";
+    std::string text =
+        "# lesson 18's tight particle (assetgen): for each mip level of particle.DDS, the octagon that holds\n"
+        "# every texel with alpha of that level and the finer ones, grown by the half texel that bilinear\n"
+        "# filtering reaches; u v of each corner, counter-clockwise. Coarser levels need the quad.\n";
+    float reach = 0;  // the farthest, in UV units from the centre, over this level and the finer ones
+    for (size_t level = 0; level < dds.levels.size(); ++level) {
+        const ogl::DdsImage::Level& l = dds.levels[level];
+        std::vector<uint8_t> rgba = l.bytes;
+        if (dds.format != ogl::DdsImage::Format::RGBA8 &&
+            !ogl::decompressDXT(dds.format, l.bytes.data(), l.bytes.size(), l.width, l.height, rgba))
+            return "# cannot decompress level " + std::to_string(level) + "\n";
+        const float w = float(l.width), h = float(l.height);
+        for (int y = 0; y < l.height; ++y)
+            for (int x = 0; x < l.width; ++x) {
+                if (rgba[(size_t(y) * size_t(l.width) + size_t(x)) * 4 + 3] == 0) continue;
+                // Bilinear filtering reads a texel up to half a texel beyond its square.
+                for (float u : {(float(x) - 0.5f) / w, (float(x) + 1.5f) / w})
+                    for (float v : {(float(y) - 0.5f) / h, (float(y) + 1.5f) / h})
+                        reach = std::max(reach, std::hypot(u - 0.5f, v - 0.5f));
+            }
+        // The octagon whose sides are `reach` from the centre; its corners lie 22.5° off the axes,
+        // at reach in x or y: inside the UV square while reach <= 0.5 (outside it UVs would wrap).
+        if (reach > 0.5f) break;
+        // (1e-4 more: a texel's corner can lie on a side, and the file rounds to 6 decimals.)
+        const float r = (reach + 1e-4f) / std::cos(3.14159265f / 8.0f);
+        text += "level " + std::to_string(level) + "\n";
+        char line[64];
+        for (int k = 0; k < 8; ++k) {
+            float a = 3.14159265f / 8.0f + float(k) * 3.14159265f / 4.0f;
+            std::snprintf(line, sizeof line, "%.6f %.6f\n", double(0.5f + r * std::cos(a)), double(0.5f + r * std::sin(a)));
+            text += line;
         }
-    // In UV units about (0.5, 0.5): the octagon whose sides are `reach` from the centre.
-    const float r = reach / float(std::min(w, h)) / std::cos(3.14159265f / 8.0f);
-    std::vector<std::pair<float, float>> polygon;
-    for (int k = 0; k < 8; ++k) {
-        float a = 3.14159265f / 8.0f + float(k) * 3.14159265f / 4.0f;
-        polygon.push_back({0.5f + r * std::cos(a), 0.5f + r * std::sin(a)});
-    }
-    // Clipped to the square, one side at a time (Sutherland-Hodgman): outside it UVs would wrap.
-    for (int side = 0; side < 4; ++side) {
-        auto inside = [&](std::pair<float, float> p) {
-            float c = side < 2 ? p.first : p.second;
-            return side % 2 == 0 ? c >= 0.0f : c <= 1.0f;
-        };
-        auto cut = [&](std::pair<float, float> a, std::pair<float, float> b) {
-            float edge = side % 2 == 0 ? 0.0f : 1.0f;
-            float ca = side < 2 ? a.first : a.second, cb = side < 2 ? b.first : b.second;
-            float t = (edge - ca) / (cb - ca);
-            return std::pair<float, float>{a.first + t * (b.first - a.first), a.second + t * (b.second - a.second)};
-        };
-        std::vector<std::pair<float, float>> out;
-        for (size_t i = 0; i < polygon.size(); ++i) {
-            auto a = polygon[i], b = polygon[(i + 1) % polygon.size()];
-            if (inside(a)) out.push_back(a);
-            if (inside(a) != inside(b)) out.push_back(cut(a, b));
-        }
-        polygon = out;
-    }
-    std::string text = "# lesson 18's tight particle: u v of each corner, counter-clockwise (assetgen)\n";
-    char line[64];
-    for (auto [u, v] : polygon) {
-        std::snprintf(line, sizeof line, "%.6f %.6f\n", double(std::clamp(u, 0.0f, 1.0f)), double(std::clamp(v, 0.0f, 1.0f)));
-        text += line;
     }
     return text;
 }

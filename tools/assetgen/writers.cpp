@@ -170,10 +170,11 @@ void compressBlock(const Canvas& level, int bx, int by, DxtFormat format, uint8_
 
 }  // namespace
 
-std::vector<uint8_t> encodeDDS(const Canvas& image, DxtFormat format, uint32_t* mipCount) {
+std::vector<uint8_t> encodeDDS(const Canvas& image, DxtFormat format, uint32_t* mipCount, int maxLevels) {
     namespace dds = ogl::dds;
     const uint32_t blockBytes = format == DxtFormat::DXT1 ? 8 : 16;
     std::vector<Canvas> levels = mipChain(image);
+    if (maxLevels > 0 && size_t(maxLevels) < levels.size()) levels.resize(size_t(maxLevels));
     const uint32_t w = uint32_t(image.width()), h = uint32_t(image.height());
 
     dds::Header header{};

@@ -42,9 +42,10 @@ enum class DxtFormat { DXT1, DXT3, DXT5 };
 const char* dxtName(DxtFormat f);
 // Every mip level down to 1x1, each a 2x2 box filter of the one above (a side of 1 stays 1).
 std::vector<Canvas> mipChain(const Canvas& image);
-// A DDS file: magic, header (common/dds_format.hpp), then every level of mipChain(image), each stored
-// top row first as DirectX does. DXT1 ignores alpha; DXT3 keeps 4 bits of it; DXT5 interpolates it.
-std::vector<uint8_t> encodeDDS(const Canvas& image, DxtFormat format, uint32_t* mipCount = nullptr);
+// A DDS file: magic, header (common/dds_format.hpp), then every level of mipChain(image) (the first
+// `maxLevels` only, if > 0), each stored top row first as DirectX does. DXT1 ignores alpha; DXT3
+// keeps 4 bits of it; DXT5 interpolates it.
+std::vector<uint8_t> encodeDDS(const Canvas& image, DxtFormat format, uint32_t* mipCount = nullptr, int maxLevels = 0);
 
 // Writes to a temporary file beside `path` and renames it into place, so a reader (or an interrupted
 // build) never sees half a file.
