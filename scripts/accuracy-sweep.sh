@@ -8,11 +8,12 @@
 #   msaa       lessons 4 and 16, --msaa 0/2/4                      (ref: 4x SSAA of msaa 4)
 #   texfilter  lessons 5, 6, 13, 18 --texture-filter nearest..anisotropic (ref: 4x SSAA anisotropic)
 #   particles  lesson 18 --sort std/fast/none and --sim gpu at 10k/100k/1M live  (ref: std, same count)
-#   effects    lesson 18's going-further knobs at 10k/100k live (ref: the plain fountain or yard, same count)
+#   effects    lesson 18's going-further knobs at 10k/100k/1M live (ref: the plain fountain or yard, same count)
 #   lightmap   lightmapbaker --samples 4..256, seen by lesson 15   (ref: 256 samples)
 # usage: scripts/accuracy-sweep.sh [--only shadow,truth,msaa,...] [--size WxH] [...]  (--help: all options)
 #        BUILD_DIR=build-x scripts/accuracy-sweep.sh   (another, already built, build folder)
-# About 10 minutes on llvmpipe with 2 cores (6 of them lesson 18 at 1M particles). Needs python3-matplotlib (scripts/install-deps.sh).
+# About 25 minutes on llvmpipe with 2 cores, most of it lesson 18 at 1M particles (--only particles: 6 min,
+# --only effects: 13 min). Needs python3-matplotlib (scripts/install-deps.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BUILD_DIR:-build}

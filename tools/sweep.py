@@ -327,23 +327,27 @@ class Sweep:
         far its picture is from the plain fountain's (or the plain yard's) at the same count."""
         L = "tutorial18_particles"
         fill, timed = self.a.particle_warmup, self.a.particle_frames
-        fountain = [("mesh quad", ["--particle-mesh", "quad"]), ("animate", ["--animate", "on"]),
+        fountain = [("mesh tight", ["--particle-mesh", "tight"]), ("animate", ["--animate", "on"]),
                     ("systems 4 shared", ["--systems", "4"]),
                     ("systems 4 separate", ["--systems", "4", "--container", "separate"]),
-                    ("sim gpu", ["--sim", "gpu"])]
-        yard = [("collide planes", ["--collide", "planes"]), ("soft", ["--soft", "on"]),
+                    ("sim gpu", ["--sim", "gpu"]), ("sim gpu, animate", ["--sim", "gpu", "--animate", "on"])]
+        yard = [("collide planes", ["--collide", "planes"]), ("collide depth", ["--collide", "depth"]),
+                ("soft", ["--soft", "on"]), ("sim gpu, collide planes", ["--sim", "gpu", "--collide", "planes"]),
                 ("sim gpu, collide depth", ["--sim", "gpu", "--collide", "depth"])]
         for n in self.a.effect_counts:
             base = ["--max-particles", str(n), "--rate", str(int(1.25 * n)), "--dt", "0.1"]
+            # A frame at 1M takes about a second here: the fill (full from frame ~50, see particles())
+            # and 5 timed frames, not 30.
+            f, t = (min(fill, 52), min(timed, 5)) if n >= 1000000 else (fill, timed)
             for scene, settings in (("fountain", fountain), ("yard", yard)):
                 ref_png = os.path.join(self.img, f"l18-effects-{n}-{scene}.png")
                 flags = base + (["--scene", "yard"] if scene == "yard" else [])
-                b = self.render(L, flags, ref_png, fill + timed, fill)
+                b = self.render(L, flags, ref_png, f + t, f)
                 self.record(f"particle effects ({n // 1000}k)", L, f"{n} {scene}", f"{n} {scene}", ref_png, ref_png,
                             b, progress=f"lesson18 {n // 1000}k {scene}")
                 for name, extra in settings:
                     png = os.path.join(self.img, f"l18-effects-{n}-{name.replace(' ', '-').replace(',', '')}.png")
-                    b = self.render(L, flags + extra, png, fill + timed, fill)
+                    b = self.render(L, flags + extra, png, f + t, f)
                     self.record(f"particle effects ({n // 1000}k)", L, f"{n} {name}", f"{n} {scene}", png, ref_png,
                                 b, progress=f"lesson18 {n // 1000}k {name}")
 
@@ -535,8 +539,9 @@ def main():
     ap.add_argument("--particle-frames", type=int, default=30, help="timed particle frames")
     ap.add_argument("--particle-counts", type=lambda s: [int(v) for v in s.split(",")],
                     default=[10000, 100000, 1000000])
-    ap.add_argument("--effect-counts", type=lambda s: [int(v) for v in s.split(",")], default=[10000, 100000],
-                    help="live counts for --only effects (1,000,000 takes about a minute a setting)")
+    ap.add_argument("--effect-counts", type=lambda s: [int(v) for v in s.split(",")],
+                    default=[10000, 100000, 1000000],
+                    help="live counts for --only effects (1,000,000: about 40 s a setting, 5 timed frames)")
     ap.add_argument("--lightmap-size", type=int, default=1024)
     ap.add_argument("--lightmap-samples", type=lambda s: [int(v) for v in s.split(",")],
                     default=[4, 8, 16, 32, 64, 128, 256])
