@@ -327,7 +327,7 @@ class Sweep:
         far its picture is from the plain fountain's (or the plain yard's) at the same count."""
         L = "tutorial18_particles"
         fill, timed = self.a.particle_warmup, self.a.particle_frames
-        fountain = [("mesh tight", ["--particle-mesh", "tight"]), ("animate", ["--animate", "on"]),
+        fountain = [("mesh quad", ["--particle-mesh", "quad"]), ("animate", ["--animate", "on"]),
                     ("systems 4 shared", ["--systems", "4"]),
                     ("systems 4 separate", ["--systems", "4", "--container", "separate"]),
                     ("sim gpu", ["--sim", "gpu"]), ("sim gpu, animate", ["--sim", "gpu", "--animate", "on"])]

@@ -696,12 +696,10 @@ int main(int argc, char** argv) {
                   ogl::Knob::number("gravity", -9.81, "particles: g along y (they fall with g/2)", -1e3, 1e3),
                   ogl::Knob::choice("sort", "fast", "particles: far-to-near sort: std::sort, radix sort, or none",
                                     {"std", "fast", "none"}),
-                  // quad by default: on llvmpipe the fan's 8 vertices and 6 triangles cost more than the
-                  // 45 % of fragments it saves (README "What accuracy costs").
-                  ogl::Knob::choice("particle-mesh", "quad",
+                  ogl::Knob::choice("particle-mesh", "tight",
                                     "particles: the text's quad, or the tight polygon of particle.mesh around the "
-                                    "texture's visible texels (45 % fewer fragments, the same picture; slower "
-                                    "on llvmpipe, where each vertex and triangle costs more than the fragments)",
+                                    "texture's visible texels, for particles 24 pixels tall or more (fewer "
+                                    "fragments, the same picture)",
                                     {"quad", "tight"}),
                   ogl::Knob::choice("animate", "off",
                                     "particles: on picks each particle's frame of particle_atlas.DDS (4x4 frames of "

@@ -212,13 +212,13 @@ TEST(Lesson, ParticlesInTheYardStayAboveTheFloorOnlyWhenTheyCollide) {
 }
 
 // Lesson 18's tight particle (--particle-mesh tight, the default) against the text's quad: the
-// same picture within the goldens' tolerance (what it leaves out is transparent), with a third
-// fewer fragments drawn, counted by GL_SAMPLES_PASSED: from the default pose, where most particles
-// are a few pixels to tens of pixels tall, and from inside the fountain, where many are larger
-// than their texture. (llvmpipe runs the fragment work on 2 cores here: the frame time follows,
-// measured by scripts/accuracy-sweep.sh, not here.)
-TEST(Lesson, TheTightParticleDrawsTheQuadsPictureWithAThirdFewerFragments) {
-    for (const char* pose : {"", " --camera 0,4,-14,180,-5"}) {
+// same picture within the goldens' tolerance (what it leaves out is transparent). Inside the
+// fountain, where many particles are larger than their texture, it draws less than 70 % of the
+// quad's fragments (GL_SAMPLES_PASSED); from the default pose at this size every particle is under
+// the shader's 24 pixels and keeps the quad: the same fragments. (The frame time follows the
+// fragments only where they dominate: measured by scripts/accuracy-sweep.sh, not here.)
+TEST(Lesson, TheTightParticleDrawsTheQuadsPictureWithAThirdFewerFragmentsWhereParticlesAreLarge) {
+    for (const char* pose : {" --camera 0,4,-14,180,-5", ""}) {
         const std::string run = lessonPath("tutorial18_particles") + " --backend egl --size 512x384 --rate 30000 --dt 0.05" +
                                 " --benchmark --frames 60 --warmup 59" + pose;
         LessonRun quad = runCommand(run + " --particle-mesh quad --screenshot " + tempPath("quad.png"));
@@ -234,7 +234,8 @@ TEST(Lesson, TheTightParticleDrawsTheQuadsPictureWithAThirdFewerFragments) {
         EXPECT_LE(d.failing, size_t(quadImage.width * quadImage.height) / 1000) << pose << ": PSNR " << d.psnr;
         const long quadFragments = drawFragments(quad.output), tightFragments = drawFragments(tight.output);
         ASSERT_GT(quadFragments, 100000) << quad.output;
-        EXPECT_LE(double(tightFragments), 0.7 * double(quadFragments)) << pose << ": " << tightFragments << " of " << quadFragments;
+        if (*pose) EXPECT_LE(double(tightFragments), 0.7 * double(quadFragments)) << tightFragments << " of " << quadFragments;
+        else EXPECT_EQ(tightFragments, quadFragments) << "small particles keep the quad";
     }
 }
 
