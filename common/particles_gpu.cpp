@@ -11,11 +11,9 @@ std::string GpuParticleSystem::make(const ParticleSettings& settings, const char
     spawner_ = ParticleSpawner(settings);
     gravity_ = settings.gravity;
     max_ = std::max(settings.maxParticles, 1);
-    const std::vector<const char*> outputs = {"outPositionSize", "outSpeedLife"};
-    program_ = LoadTransformFeedbackShader(shaderFile, outputs, {{"COLLIDE_DEPTH", 0}, {"COLLIDE_PLANES", 0}});
-    collideProgram_ = LoadTransformFeedbackShader(shaderFile, outputs, {{"COLLIDE_DEPTH", 1}, {"COLLIDE_PLANES", 0}});
-    planesProgram_ = LoadTransformFeedbackShader(shaderFile, outputs, {{"COLLIDE_DEPTH", 0}, {"COLLIDE_PLANES", 1}});
-    if (!program_ || !collideProgram_ || !planesProgram_) return std::string("cannot build ") + shaderFile;
+    shaderFile_ = shaderFile;
+    // The plain step now (a broken file fails here); a collision's variant when first asked for.
+    if (!program(false, false)) return "cannot build " + shaderFile_;
     // Every slot starts dead: life -1, size 0.
     std::vector<GLfloat> dead(size_t(max_) * 8, 0.0f);
     for (size_t i = 0; i < size_t(max_); ++i) dead[i * 8 + 7] = -1.0f;
@@ -53,8 +51,18 @@ void GpuParticleSystem::destroy() {
     batches_.clear();
 }
 
+GLuint GpuParticleSystem::program(bool depth, bool planes) {
+    GLuint& made = depth ? collideProgram_ : planes ? planesProgram_ : program_;
+    if (!made)
+        made = LoadTransformFeedbackShader(shaderFile_.c_str(), {"outPositionSize", "outSpeedLife"},
+                                           {{"COLLIDE_DEPTH", depth}, {"COLLIDE_PLANES", !depth && planes}});
+    return made;
+}
+
 std::string GpuParticleSystem::simulate(double dt, const DepthCollision* collision, const PlaneCollision* planes) {
-    if (planes && planes->boxes.size() > 8) return "--sim gpu collides with 8 boxes at most";
+    if (planes && planes->boxes->size() > 8) return "--sim gpu collides with 8 boxes at most";
+    const GLuint program = this->program(collision != nullptr, planes != nullptr);
+    if (!program) return "cannot build " + shaderFile_;
     // Spawn: the ring's next slots, new particles written into the buffer the step reads. A full
     // ring drops the rest, as ParticleSystem does.
     int n = std::min(spawner_.due(dt), max_ - count_);
@@ -94,7 +102,6 @@ std::string GpuParticleSystem::simulate(double dt, const DepthCollision* collisi
     }
     GLint lessonVertexArray = 0;
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &lessonVertexArray);
-    const GLuint program = collision ? collideProgram_ : planes ? planesProgram_ : program_;
     glUseProgram(program);
     glUniform1f(glGetUniformLocation(program, "dt"), delta);
     glUniform1f(glGetUniformLocation(program, "gravity"), gravity_);
@@ -109,8 +116,8 @@ std::string GpuParticleSystem::simulate(double dt, const DepthCollision* collisi
         glUniform1f(glGetUniformLocation(program, "restitution"), collision->restitution);
     } else if (planes) {
         std::vector<glm::vec3> mins, maxs;
-        for (const ParticleCollider& b : planes->boxes) mins.push_back(b.min), maxs.push_back(b.max);
-        glUniform1i(glGetUniformLocation(program, "BoxCount"), GLint(planes->boxes.size()));
+        for (const ParticleCollider& b : *planes->boxes) mins.push_back(b.min), maxs.push_back(b.max);
+        glUniform1i(glGetUniformLocation(program, "BoxCount"), GLint(planes->boxes->size()));
         if (!mins.empty()) {
             glUniform3fv(glGetUniformLocation(program, "BoxMin"), GLsizei(mins.size()), &mins[0][0]);
             glUniform3fv(glGetUniformLocation(program, "BoxMax"), GLsizei(maxs.size()), &maxs[0][0]);

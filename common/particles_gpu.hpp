@@ -24,7 +24,8 @@ public:
     static constexpr GLsizei kStride = 8 * sizeof(GLfloat);
 
     // Buffers for settings.maxParticles slots and the program from `shaderFile` (its outputs
-    // outPositionSize and outSpeedLife captured); "" or why it failed.
+    // outPositionSize and outSpeedLife captured; its collision variants are built when a step
+    // first asks for them); "" or why it failed.
     std::string make(const ParticleSettings& settings, const char* shaderFile);
     void destroy();
     bool made() const { return program_ != 0; }
@@ -37,13 +38,13 @@ public:
     };
     // --collide planes: solid boxes (at most 8), as ParticleSystem::collide takes them.
     struct PlaneCollision {
-        std::vector<ParticleCollider> boxes;
+        const std::vector<ParticleCollider>* boxes = nullptr;
         float restitution = 0.5f;
     };
     // One frame: the CPU spawns what dt is due into the ring's next slots (uploaded where they
     // go), then the GPU steps every slot by dt, clamped as ParticleSystem clamps it (and, given
     // a collision, bounces them off the depths, texture unit 1 being used for them, or off the
-    // boxes). "" or why it cannot (too many boxes).
+    // boxes). "" or why it cannot (too many boxes, or the variant does not build).
     std::string simulate(double dt, const DepthCollision* depth = nullptr, const PlaneCollision* planes = nullptr);
     void setRate(double rate) { spawner_.setRate(rate); }
     void setGravity(float gravity) { gravity_ = gravity; }
@@ -64,6 +65,10 @@ public:
     uint64_t spawned() const { return spawned_; }
 
 private:
+    // The step's program for these collisions (depth wins), built on first use; 0 if it cannot be.
+    GLuint program(bool depth, bool planes);
+
+    std::string shaderFile_;
     ParticleSpawner spawner_{ParticleSettings()};
     float gravity_ = -9.81f;
     int max_ = 0, head_ = 0, count_ = 0;  // the next slot to spawn into; live slots end at head_

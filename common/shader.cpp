@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cstdio>
+#include <initializer_list>
 #include <sstream>
 #include <vector>
 
@@ -140,6 +141,27 @@ bool compileFile(GLuint shader, const char* path, const ogl::Defines& defines) {
     return true;
 }
 
+// Links `program` from its attached `shaders`, which are detached and deleted after, whatever
+// happens; the program, or 0 after printing the log under `name` (and deleting it).
+GLuint linkProgram(GLuint program, std::initializer_list<GLuint> shaders, const std::string& name) {
+    std::printf("Linking program\n");
+    glLinkProgram(program);
+    GLint result = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &result);
+    std::string log = infoLog(program, true);
+    for (GLuint shader : shaders) {
+        glDetachShader(program, shader);
+        glDeleteShader(shader);
+    }
+    if (result != GL_TRUE) {
+        std::fprintf(stderr, "%s: does not link\n%s", name.c_str(),
+                     ogl::annotateShaderLog(name, log.empty() ? "no log from the driver" : log).c_str());
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
 }  // namespace
 
 GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path) {
@@ -157,26 +179,11 @@ GLuint LoadShaders(const char* vertex_file_path, const char* fragment_file_path,
         return 0;
     }
 
-    std::printf("Linking program\n");
     GLuint ProgramID = glCreateProgram();
     glAttachShader(ProgramID, VertexShaderID);
     glAttachShader(ProgramID, FragmentShaderID);
-    glLinkProgram(ProgramID);
-    GLint result = GL_FALSE;
-    glGetProgramiv(ProgramID, GL_LINK_STATUS, &result);
-    std::string log = infoLog(ProgramID, true);
-    glDetachShader(ProgramID, VertexShaderID);
-    glDetachShader(ProgramID, FragmentShaderID);
-    glDeleteShader(VertexShaderID);
-    glDeleteShader(FragmentShaderID);
-    if (result != GL_TRUE) {
-        std::string name = std::string(vertex_file_path) + " + " + fragment_file_path;
-        std::fprintf(stderr, "%s: does not link\n%s", name.c_str(),
-                     ogl::annotateShaderLog(name, log.empty() ? "no log from the driver" : log).c_str());
-        glDeleteProgram(ProgramID);
-        return 0;
-    }
-    return ProgramID;
+    return linkProgram(ProgramID, {VertexShaderID, FragmentShaderID},
+                       std::string(vertex_file_path) + " + " + fragment_file_path);
 }
 
 GLuint LoadTransformFeedbackShader(const char* vertex_file_path, const std::vector<const char*>& varyings,
@@ -186,22 +193,9 @@ GLuint LoadTransformFeedbackShader(const char* vertex_file_path, const std::vect
         glDeleteShader(VertexShaderID);
         return 0;
     }
-    std::printf("Linking program\n");
     GLuint ProgramID = glCreateProgram();
     glAttachShader(ProgramID, VertexShaderID);
     // Before linking: the link decides where each captured output goes.
     glTransformFeedbackVaryings(ProgramID, GLsizei(varyings.size()), varyings.data(), GL_INTERLEAVED_ATTRIBS);
-    glLinkProgram(ProgramID);
-    GLint result = GL_FALSE;
-    glGetProgramiv(ProgramID, GL_LINK_STATUS, &result);
-    std::string log = infoLog(ProgramID, true);
-    glDetachShader(ProgramID, VertexShaderID);
-    glDeleteShader(VertexShaderID);
-    if (result != GL_TRUE) {
-        std::fprintf(stderr, "%s: does not link\n%s", vertex_file_path,
-                     ogl::annotateShaderLog(vertex_file_path, log.empty() ? "no log from the driver" : log).c_str());
-        glDeleteProgram(ProgramID);
-        return 0;
-    }
-    return ProgramID;
+    return linkProgram(ProgramID, {VertexShaderID}, vertex_file_path);
 }

@@ -229,8 +229,9 @@ struct Yard {
 // texture's finest mip levels, each checked against the texels with alpha of its level and the
 // finer ones (read back), so what they leave out is transparent: the picture is the quad's. The
 // shader picks a particle's polygon by the coarsest level its size on screen reads; coarser than
-// the last, the quad. Each corner goes in the fan with the quad's corner of its quadrant, which
-// the shader takes there (a fan with zero-area triangles). 0 corners: quads, and why on stderr.
+// the last, or under 24 pixels tall, the quad. Each corner goes in the fan with the quad's corner
+// of its quadrant, which the shader takes there (a fan with zero-area triangles). 0 corners:
+// quads, and why on stderr.
 struct TightParticle {
     GLsizei cornerCount = 0;
     GLint levels = 0, textureMaxLevel = 0;
@@ -441,6 +442,11 @@ struct Particles {
         const bool inYard = app.knob("scene") == "yard";
         const bool soft = inYard && app.knob("soft") == "on";  // the fountain alone meets nothing
         const bool depthCollide = inYard && app.knob("collide") == "depth";
+        // The corners: the quad (GL_TRIANGLE_STRIP of 4), or the tight polygon (a fan): fewer
+        // fragments for the same picture, which pays where they are the cost (large particles).
+        // (The atlas's frames are not particle.DDS: the mesh was made for that, so animated
+        // particles are quads.)
+        const bool tight = !animate && app.knob("particle-mesh") == "tight" && tightParticle.cornerCount > 0;
         if (app.changed({"variant", "animate", "soft", "scene", "sim"}) && !pickProgram(app, animate, soft)) {
             app.fail("cannot set up --animate " + app.knob("animate") + " --soft " + app.knob("soft"));
             return false;
@@ -474,7 +480,7 @@ struct Particles {
             glBindFramebuffer(GL_FRAMEBUFFER, app.screenFramebuffer());
         }
 
-        if (gpuSim) return drawSimulatedOnGpu(app, ViewMatrix, ViewProjectionMatrix, delta, inYard, soft, depthCollide, animate);
+        if (gpuSim) return drawSimulatedOnGpu(app, ViewMatrix, ViewProjectionMatrix, delta, inYard, soft, depthCollide, tight);
 
         // Nothing alive and nothing to spawn: no particle work at all.
         bool idle = true;
@@ -544,11 +550,6 @@ struct Particles {
         // hides the ones drawn after it (with --sort none too).
         if (!inYard) glDisable(GL_DEPTH_TEST);
         glDepthMask(GL_FALSE);
-        // The corners: the quad (GL_TRIANGLE_STRIP of 4), or the tight polygon (a fan): fewer
-        // fragments for the same picture, the fountain's cost being its fragments.
-        // (The atlas's frames are not particle.DDS: the mesh was made for that, so animated
-        // particles are quads.)
-        const bool tight = !animate && app.knob("particle-mesh") == "tight" && tightParticle.cornerCount > 0;
         useProgram(app, ViewMatrix, ViewProjectionMatrix, soft, tight);
         glUniform2f(glGetUniformLocation(programID, "AgeFromAttribute"), 1.0f, 0.0f);  // the ages themselves
         // ParticlesCount instances of the 4-vertex strip: like that many glDrawArrays, but faster.
@@ -612,7 +613,7 @@ struct Particles {
     // off the yard's boxes (--collide planes) or the depths the camera sees (--collide depth), in
     // the same transform feedback pass.
     bool drawSimulatedOnGpu(ogl::App& app, const glm::mat4& ViewMatrix, const glm::mat4& ViewProjectionMatrix,
-                            double delta, bool inYard, bool soft, bool depthCollide, bool animate) {
+                            double delta, bool inYard, bool soft, bool depthCollide, bool tight) {
         gpuContainer.setRate(app.knobNumber("rate"));
         gpuContainer.setGravity(float(app.knobNumber("gravity")));
         if (gpuContainer.ParticlesCount() == 0 && app.knobNumber("rate") == 0) return true;
@@ -622,7 +623,7 @@ struct Particles {
             collision.depthTexture = sceneDepth.depthTexture;
             collision.viewProjection = ViewProjectionMatrix;
             collision.restitution = float(app.knobNumber("restitution"));
-            ogl::GpuParticleSystem::PlaneCollision planes{kYardBoxes, collision.restitution};
+            ogl::GpuParticleSystem::PlaneCollision planes{&kYardBoxes, collision.restitution};
             const bool planeCollide = inYard && app.knob("collide") == "planes";
             std::string error = gpuContainer.simulate(delta, depthCollide ? &collision : nullptr, planeCollide ? &planes : nullptr);
             if (!error.empty()) {
@@ -636,7 +637,6 @@ struct Particles {
         glBlendFunc(GL_SRC_ALPHA, GL_ONE);
         if (!inYard) glDisable(GL_DEPTH_TEST);
         glDepthMask(GL_FALSE);
-        const bool tight = !animate && app.knob("particle-mesh") == "tight" && tightParticle.cornerCount > 0;
         useProgram(app, ViewMatrix, ViewProjectionMatrix, soft, tight);
         // --animate: the age from each slot's remaining life, which the state holds after x y z size
         // and the speed: age = 1 - life / kParticleLife.

@@ -14,6 +14,14 @@ std::string tempPath(const std::string& name) {
     return (dir / name).string();
 }
 
+double benchmarkPassNumber(const std::string& output, const std::string& pass, const std::string& field) {
+    size_t at = output.find("\"" + pass + "\":{");
+    if (at == std::string::npos) return -1;
+    size_t end = output.find('}', at), value = output.find("\"" + field + "\":", at);
+    if (value == std::string::npos || value > end) return -1;
+    return std::atof(output.c_str() + value + field.size() + 3);
+}
+
 LessonRun runCommand(const std::string& command, int timeoutSeconds) {
     LessonRun run;
     std::string full = "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe timeout " + std::to_string(timeoutSeconds) +

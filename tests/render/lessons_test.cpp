@@ -188,12 +188,6 @@ size_t belowTheSlab(const ogl::Image& image) {
 }
 }  // namespace
 
-// The median "fragments" of a --benchmark line's particles.draw (GL_SAMPLES_PASSED), or -1.
-long drawFragments(const std::string& output) {
-    size_t at = output.find("\"particles.draw\":{");
-    if (at == std::string::npos || (at = output.find("\"fragments\":", at)) == std::string::npos) return -1;
-    return std::atol(output.c_str() + at + 12);
-}
 // Lesson 18's yard: without collisions the particles fall through the floor and show below its
 // slab; with --collide planes none is ever below it, so under the slab (the picture's bottom rows,
 // below the slab's front edge) there is only the clear colour. The collision pass runs only then.
@@ -232,9 +226,11 @@ TEST(Lesson, TheTightParticleDrawsTheQuadsPictureWithAThirdFewerFragmentsWherePa
         ogl::ImageDiff d = ogl::compareImages(quadImage, tightImage, 8);
         EXPECT_TRUE(d.sameSize);
         EXPECT_LE(d.failing, size_t(quadImage.width * quadImage.height) / 1000) << pose << ": PSNR " << d.psnr;
-        const long quadFragments = drawFragments(quad.output), tightFragments = drawFragments(tight.output);
+        // The median fragments of particles.draw (GL_SAMPLES_PASSED), from the benchmark line.
+        const double quadFragments = benchmarkPassNumber(quad.output, "particles.draw", "fragments"),
+                     tightFragments = benchmarkPassNumber(tight.output, "particles.draw", "fragments");
         ASSERT_GT(quadFragments, 100000) << quad.output;
-        if (*pose) EXPECT_LE(double(tightFragments), 0.7 * double(quadFragments)) << tightFragments << " of " << quadFragments;
+        if (*pose) EXPECT_LE(tightFragments, 0.7 * quadFragments) << tightFragments << " of " << quadFragments;
         else EXPECT_EQ(tightFragments, quadFragments) << "small particles keep the quad";
     }
 }

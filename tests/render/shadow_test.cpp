@@ -310,12 +310,8 @@ namespace {
 // How many measured frames ran `pass`, from the --benchmark JSON line ("passes":{"shadow":{...,
 // "frames":N}...}); 0 where the pass never ran.
 int framesOfPass(const std::string& output, const std::string& pass) {
-    size_t at = output.find("\"" + pass + "\":{");
-    if (at == std::string::npos) return 0;
-    size_t frames = output.find("\"frames\":", at);
-    size_t end = output.find('}', at);
-    if (frames == std::string::npos || frames > end) return -1;
-    return std::atoi(output.c_str() + frames + 9);
+    if (output.find("\"" + pass + "\":{") == std::string::npos) return 0;
+    return int(benchmarkPassNumber(output, pass, "frames"));
 }
 }  // namespace
 
