@@ -1,5 +1,6 @@
 #include "image.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -47,8 +48,17 @@ bool readPNG(const std::string& path, Image& image, std::string& error) {
 
 ImageDiff compareImages(const Image& a, const Image& b, int tolerance, Image* diff) {
     ImageDiff d;
-    d.sameSize = a.width == b.width && a.height == b.height && a.rgb.size() == b.rgb.size();
-    if (!d.sameSize) return d;
+    d.sameSize = a.width == b.width && a.height == b.height && a.rgb.size() == b.rgb.size() &&
+                 a.rgb.size() == size_t(a.width) * size_t(a.height) * 3;
+    if (!d.sameSize || a.rgb.empty()) {
+        // Pictures of different sizes, or no picture at all, match nowhere: every pixel fails,
+        // so a test that reads only `failing` cannot pass on them.
+        d.sameSize = false;
+        d.pixels = std::max<size_t>({size_t(a.width) * size_t(a.height), size_t(b.width) * size_t(b.height), 1});
+        d.failing = d.pixels;
+        d.maxChannelDiff = 255;
+        return d;
+    }
     d.pixels = size_t(a.width) * size_t(a.height);
     if (diff) *diff = a;
     double squared = 0;

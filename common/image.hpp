@@ -27,7 +27,8 @@ struct ImageDiff {
 };
 
 // A pixel fails when any channel differs by more than `tolerance`. `diff`, when given,
-// shows failing pixels red over a dimmed copy of `a`.
+// shows failing pixels red over a dimmed copy of `a`. Images of different sizes, or empty ones,
+// are not the same size and fail in every pixel (psnr 0).
 ImageDiff compareImages(const Image& a, const Image& b, int tolerance, Image* diff = nullptr);
 
 }  // namespace ogl

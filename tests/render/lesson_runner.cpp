@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 std::string lessonPath(const std::string& lesson) { return std::string(OGL_BUILD_DIR) + "/" + lesson + "/" + lesson; }
 
 std::string tempPath(const std::string& name) {
@@ -42,7 +44,11 @@ LessonRun renderLesson(const std::string& lesson, const std::string& backend, co
     LessonRun run = runCommand(lessonPath(lesson) + " --backend " + backend + " --size 512x384 --screenshot " + png +
                                " " + flags);
     std::string error;
-    if (run.exitCode == 0 && !ogl::readPNG(png, run.image, error)) run.output += error;
+    // A run that succeeded must have left a picture: a test never compares a missing one.
+    if (run.exitCode == 0 && !ogl::readPNG(png, run.image, error)) {
+        run.output += error;
+        ADD_FAILURE() << lesson << " " << flags << ": exit 0 but no screenshot: " << error;
+    }
     std::filesystem::remove(png);
     return run;
 }

@@ -14,7 +14,8 @@ struct LessonRun {
 std::string lessonPath(const std::string& lesson);
 // Runs `command` through the shell with a time limit; exit code 124 means it timed out.
 LessonRun runCommand(const std::string& command, int timeoutSeconds = 120);
-// Runs the lesson on `backend` at 512x384 with the extra flags and loads its screenshot.
+// Runs the lesson on `backend` at 512x384 with the extra flags and loads its screenshot; a run
+// that exits 0 without a readable screenshot fails the calling test.
 LessonRun renderLesson(const std::string& lesson, const std::string& backend, const std::string& flags = "");
 std::string tempPath(const std::string& name);
 // A number of one pass in a --benchmark JSON line ("passes":{"shadow":{"cpu_ms":..,"frames":N},...}):

@@ -56,5 +56,20 @@ TEST(ImageDiff, CountsPixelsOverTheToleranceAndComputesPsnr) {
 }
 
 TEST(ImageDiff, DifferentSizesNeverMatch) {
-    EXPECT_FALSE(ogl::compareImages(solid(2, 2, 0, 0, 0), solid(2, 3, 0, 0, 0), 255).sameSize);
+    ogl::ImageDiff d = ogl::compareImages(solid(2, 2, 0, 0, 0), solid(2, 3, 0, 0, 0), 255);
+    EXPECT_FALSE(d.sameSize);
+    // Even a test that reads only the failing count, at the loosest tolerance, sees no match.
+    EXPECT_EQ(d.failing, 6u);
+    EXPECT_EQ(d.pixels, 6u);
+    EXPECT_DOUBLE_EQ(d.failFraction(), 1.0);
+    EXPECT_EQ(d.psnr, 0.0);
+}
+
+TEST(ImageDiff, AnEmptyPictureNeverMatches) {
+    ogl::Image none;  // what an unreadable screenshot leaves
+    ogl::ImageDiff d = ogl::compareImages(none, none, 255);
+    EXPECT_FALSE(d.sameSize);
+    EXPECT_GT(d.failing, 0u);
+    EXPECT_DOUBLE_EQ(d.failFraction(), 1.0);
+    EXPECT_GT(ogl::compareImages(none, solid(4, 4, 0, 0, 0), 255).failing, 0u);
 }
