@@ -14,6 +14,7 @@
 
 #include "context.hpp"
 #include "gldebug.hpp"
+#include "glnames.hpp"
 #include "image.hpp"
 #include "resources.hpp"
 
@@ -59,8 +60,8 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
         return;
     }
     options_ = parsed.options;
-    if (options_.help) {
-        std::printf("%s", usage(name_, title_, knobs).c_str());
+    if (options_.help || options_.listKnobs) {
+        std::printf("%s", options_.help ? usage(name_, title_, knobs).c_str() : knobList(knobs).c_str());
         return;
     }
     struct stat st;
@@ -95,6 +96,7 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
         fail(error);
         return;
     }
+    trackGLNames();  // from here on, every name handed out is one the leak check at exit looks at
     framesWanted_ = options_.frames > 0 ? options_.frames : options_.benchmark ? kBenchmarkFrames : (window ? 0 : 1);
     uiShown_ = options_.ui == 1 || (options_.ui == -1 && window);
     if (options_.benchmark || options_.stats || uiShown_) passes_.enable(true);
@@ -295,24 +297,25 @@ static std::string liveGLObjects(const std::vector<unsigned int>& ownFramebuffer
         const char* name;
         GLboolean (*alive)(GLuint);
         const std::vector<unsigned int>* own;
+        GLNameKind names;  // every name up to the highest handed out is looked at (glnames.hpp)
     };
     static const std::vector<unsigned int> none;
     const Kind kinds[] = {
-        {"buffer", [](GLuint n) { return glIsBuffer(n); }, &none},
-        {"texture", [](GLuint n) { return glIsTexture(n); }, &none},
-        {"vertex array", [](GLuint n) { return glIsVertexArray(n); }, &none},
-        {"framebuffer", [](GLuint n) { return glIsFramebuffer(n); }, &ownFramebuffers},
-        {"renderbuffer", [](GLuint n) { return glIsRenderbuffer(n); }, &ownRenderbuffers},
-        {"program", [](GLuint n) { return glIsProgram(n); }, &none},
-        {"shader", [](GLuint n) { return glIsShader(n); }, &none},
-        {"sampler", [](GLuint n) { return glIsSampler(n); }, &none},
-        {"query", [](GLuint n) { return glIsQuery(n); }, &none},
+        {"buffer", [](GLuint n) { return glIsBuffer(n); }, &none, GLNameKind::Buffer},
+        {"texture", [](GLuint n) { return glIsTexture(n); }, &none, GLNameKind::Texture},
+        {"vertex array", [](GLuint n) { return glIsVertexArray(n); }, &none, GLNameKind::VertexArray},
+        {"framebuffer", [](GLuint n) { return glIsFramebuffer(n); }, &ownFramebuffers, GLNameKind::Framebuffer},
+        {"renderbuffer", [](GLuint n) { return glIsRenderbuffer(n); }, &ownRenderbuffers, GLNameKind::Renderbuffer},
+        {"program", [](GLuint n) { return glIsProgram(n); }, &none, GLNameKind::Program},
+        {"shader", [](GLuint n) { return glIsShader(n); }, &none, GLNameKind::Program},
+        {"sampler", [](GLuint n) { return glIsSampler(n); }, &none, GLNameKind::Sampler},
+        {"query", [](GLuint n) { return glIsQuery(n); }, &none, GLNameKind::Query},
     };
     std::string report;
     for (const Kind& k : kinds) {
         std::string names;
         int count = 0;
-        for (GLuint n = 1; n <= 4096; ++n)
+        for (GLuint n = 1; n <= highestGLName(k.names); ++n)
             if (k.alive(n) && std::find(k.own->begin(), k.own->end(), n) == k.own->end()) {
                 names += (count++ ? ", " : "") + std::to_string(n);
             }
@@ -467,6 +470,7 @@ void App::drawOverlay() {
 
 void App::showValue(const std::string& label, const std::string& text) {
     if (uiShown_) shownValues_.emplace_back(label, text);
+    if (options_.stats) std::printf("value: frame %d: %s: %s\n", frameIndex_, label.c_str(), text.c_str());
 }
 
 void App::finish() {

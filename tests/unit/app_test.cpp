@@ -218,3 +218,35 @@ TEST(App, ObjectsLeftAliveAtExitFailTheExitStatus) {
     err = ::testing::internal::GetCapturedStderr();
     EXPECT_EQ(code, 0) << err;
 }
+
+// Mesa hands out ever higher names: a lesson that rebuilds its objects often holds names far past
+// any fixed bound. The check looks at every name up to the highest one handed out, of each kind.
+TEST(App, ObjectsLeftAliveFarPastTheFirstNamesAreFoundToo) {
+    Argv a({"app_test", "--backend", "egl", "--software", "--size", "8x8"});
+    ogl::App app(a.argc(), a.argv(), "test");
+    ASSERT_TRUE(app.ok());
+    std::vector<GLuint> textures(5000), buffers(5000);
+    glGenTextures(GLsizei(textures.size()), textures.data());
+    glGenBuffers(GLsizei(buffers.size()), buffers.data());
+    for (GLuint t : textures) glBindTexture(GL_TEXTURE_2D, t);  // a name is an object once bound
+    for (GLuint b : buffers) glBindBuffer(GL_ARRAY_BUFFER, b);
+    GLuint lastTexture = textures.back(), lastBuffer = buffers.back();
+    ASSERT_GT(lastTexture, 4096u);
+    ASSERT_GT(lastBuffer, 4096u);
+    glDeleteTextures(GLsizei(textures.size() - 1), textures.data());
+    glDeleteBuffers(GLsizei(buffers.size() - 1), buffers.data());
+    while (app.frame()) {
+    }
+    ::testing::internal::CaptureStderr();
+    int code = app.exitCode();
+    std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(code, 1);
+    EXPECT_NE(err.find("1 buffer (" + std::to_string(lastBuffer) + ")"), std::string::npos) << err;
+    EXPECT_NE(err.find("1 texture (" + std::to_string(lastTexture) + ")"), std::string::npos) << err;
+    glDeleteTextures(1, &lastTexture);
+    glDeleteBuffers(1, &lastBuffer);
+    ::testing::internal::CaptureStderr();
+    code = app.exitCode();
+    err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(code, 0) << err;
+}
