@@ -95,9 +95,11 @@ public:
     bool uiWantsMouse() const { return uiShown_ && overlay_.wantsMouse(); }
     bool uiWantsKeyboard() const { return uiShown_ && overlay_.wantsKeyboard(); }
     bool uiCovers(double x, double y) const { return uiShown_ && overlay_.covers(x, y); }
-    // A value the lesson shows in the overlay this frame (lesson 17's quaternion); nothing when
-    // the overlay is hidden.
+    // A value the lesson shows in the overlay this frame (lesson 17's quaternion), and prints as
+    // "value: frame N: label: text" with --stats (the knob walks read lesson 18's counts there);
+    // nothing when neither is on, which showsValues() tells before the lesson computes one.
     void showValue(const std::string& label, const std::string& text);
+    bool showsValues() const { return uiShown_ || options_.stats; }
     const std::vector<std::pair<std::string, std::string>>& shownValues() const { return shownValues_; }
     // The last few hundred frames' wall times (ms), oldest first, and the passes' times.
     const std::vector<double>& recentFrameMs() const { return recentFrameMs_; }

@@ -88,9 +88,11 @@ Knob Knob::integer(std::string name, long long def, std::string help, long long 
     return k;
 }
 
-Knob Knob::text(std::string name, std::string def, std::string help, std::function<bool(const std::string&)> valid) {
+Knob Knob::text(std::string name, std::string def, std::string help, std::function<bool(const std::string&)> valid,
+                std::vector<std::string> examples) {
     Knob k = makeKnob(Kind::Text, std::move(name), std::move(def), std::move(help));
     k.valid = std::move(valid);
+    k.examples = std::move(examples);
     return k;
 }
 
@@ -218,10 +220,11 @@ private:
         long long n = 0;
         const std::string& f = a.name;
         if (f == "--help" || f == "--verbose" || f == "--benchmark" || f == "--stats" || f == "--gpu" ||
-            f == "--software") {
+            f == "--software" || f == "--list-knobs") {
             if (!noValue(a, error)) return false;
             bool& target = f == "--help" ? o_.help : f == "--verbose" ? o_.verbose : f == "--benchmark" ? o_.benchmark
-                           : f == "--stats" ? o_.stats : f == "--gpu" ? o_.gpu : o_.software;
+                           : f == "--stats" ? o_.stats : f == "--gpu" ? o_.gpu : f == "--software" ? o_.software
+                           : o_.listKnobs;
             target = true;
             return true;
         }
@@ -396,8 +399,32 @@ std::string usage(const std::string& program, const std::string& title, const st
     line("--warmup W", "frames not timed by --benchmark (default 30)");
     line("--stats", "print the passes of each frame with their CPU/GPU times");
     line("--verbose", "print context and renderer details");
+    line("--list-knobs", "print the lesson flags, one a line: name, kind, default, values (tab-separated)");
     line("--help", "this text");
     return s.str();
+}
+
+std::string knobList(const std::vector<Knob>& knobs) {
+    static const char* const kinds[] = {"flag", "choice", "number", "text", "vec3"};
+    std::string s;
+    for (const Knob& k : knobs) {
+        std::string values;
+        switch (k.kind) {
+            case Knob::Kind::Flag: values = "on|off"; break;
+            case Knob::Kind::Choice: values = choiceList(k); break;
+            case Knob::Kind::Number:
+                values = formatNumber(k.min) + ".." + formatNumber(k.max) + (k.whole ? " whole" : "");
+                break;
+            case Knob::Kind::Vec3:
+                if (k.min < k.max) values = formatNumber(k.min) + ".." + formatNumber(k.max);
+                break;
+            case Knob::Kind::Text:
+                for (const std::string& e : k.examples) values += (values.empty() ? "" : "|") + e;
+                break;
+        }
+        s += k.name + "\t" + kinds[int(k.kind)] + "\t" + k.defaultValue + "\t" + values + "\n";
+    }
+    return s;
 }
 
 }  // namespace ogl

@@ -24,6 +24,7 @@ struct Knob {
     double min = 0, max = 0;           // Number: inclusive range; Vec3: each component's, when min < max
     bool whole = false;                // Number: whole numbers only
     std::function<bool(const std::string&)> valid;  // Text: checked while parsing, when set
+    std::vector<std::string> examples;              // Text: a few values it takes (--list-knobs, knob walks)
 
     static Knob flag(std::string name, std::string help);  // "on" or "off" (default off)
     static Knob choice(std::string name, std::string def, std::string help, std::vector<std::string> choices);
@@ -31,7 +32,7 @@ struct Knob {
     static Knob integer(std::string name, long long def, std::string help, long long min, long long max);
     // Free text (e.g. a file name); `valid`, when given, rejects malformed values.
     static Knob text(std::string name, std::string def, std::string help,
-                     std::function<bool(const std::string&)> valid = nullptr);
+                     std::function<bool(const std::string&)> valid = nullptr, std::vector<std::string> examples = {});
     // Three numbers "x,y,z" (a position, a colour, angles), each within [min, max] when min < max.
     static Knob vec3(std::string name, std::string def, std::string help, double min = 0, double max = 0);
 };
@@ -60,7 +61,7 @@ struct Options {
     std::string screenshot;
     std::string assets;
     uint32_t seed = 1;
-    bool help = false, verbose = false;
+    bool help = false, verbose = false, listKnobs = false;
     bool benchmark = false, stats = false;
     int warmup = 30;  // --benchmark: frames not timed
     std::map<std::string, std::string> knobs;  // every knob, with its default when not given
@@ -76,6 +77,10 @@ struct ParseResult {
 // args excludes the program name. haveDisplay picks the default backend.
 ParseResult parseArgs(const std::vector<std::string>& args, const std::vector<Knob>& knobs, bool haveDisplay);
 std::string usage(const std::string& program, const std::string& title, const std::vector<Knob>& knobs);
+// --list-knobs: a knob a line, "name<TAB>kind<TAB>default<TAB>values", values being a Flag's
+// "on|off", a Choice's "a|b|c", a Number's "min..max" (with " whole" for integers), a Vec3's
+// "min..max" or "", a Text's examples "a|b". For tools that walk or document the knobs.
+std::string knobList(const std::vector<Knob>& knobs);
 
 // Helpers the lessons' knobs use too.
 bool parseNumber(const std::string& s, double& out);

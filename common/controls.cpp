@@ -66,7 +66,9 @@ bool Controls::setPose(const std::string& xyzYawPitch) {
 
 Knob cameraKnob() {
     return Knob::text("camera", "0,0,5,180,0", "the pose x,y,z,yaw,pitch in degrees (yaw 180 looks toward -Z)",
-                      [](const std::string& v) { return Controls().setPose(v); });
+                      [](const std::string& v) { return Controls().setPose(v); },
+                      // Poses that look at the origin, where every lesson's scene is.
+                      {"0,0,5,180,0", "4,1,3,-126.87,-11.3", "3,2,4,-143.13,-21.8", "-3,1.5,4,143.13,-16.7"});
 }
 
 Controls& controls() {

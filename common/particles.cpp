@@ -318,6 +318,17 @@ static bool pathCrosses(glm::vec3 from, glm::vec3 to, const ParticleCollider& b)
     return true;
 }
 
+int ParticleSystem::countInside(const std::vector<ParticleCollider>& colliders) const {
+    int n = 0;
+    for (int i = 0; i < count_; ++i)
+        for (const ParticleCollider& b : colliders)
+            if (inside(ParticlesContainer_[size_t(i)].pos, b)) {
+                ++n;
+                break;
+            }
+    return n;
+}
+
 int ParticleSystem::collide(double dt, const std::vector<ParticleCollider>& colliders, float restitution) {
     const float delta = dt > 0 ? float(std::min(dt, kParticleMaxStep)) : 0.0f;
     if (delta == 0.0f) return 0;

@@ -160,6 +160,8 @@ public:
     // again. Colliders are solid: a particle never ends a step inside one (nor spawns there: the
     // emitter must be outside them). Returns the bounces.
     int collide(double dt, const std::vector<ParticleCollider>& colliders, float restitution);
+    // How many live particles are strictly inside one of the boxes (0 after collide()).
+    int countInside(const std::vector<ParticleCollider>& colliders) const;
     // --collide depth on the CPU, after step() with the same dt: the surfaces the camera sees, as
     // window depths (0..1, rows bottom first, 1 where nothing is) under viewProjection. A particle
     // whose step took it from in front of that surface to behind it stays where it was, its speed

@@ -19,8 +19,9 @@ using namespace glm;
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 07 - Model Loading",
                  {ogl::cameraKnob(),
-                  ogl::Knob::text("model", "cube.obj", "the OBJ file to show"),
-                  ogl::Knob::text("texture", "uvtemplate.DDS", "its texture (.bmp, .tga or .DDS)"),
+                  ogl::Knob::text("model", "cube.obj", "the OBJ file to show", nullptr, {"cube.obj", "suzanne.obj"}),
+                  ogl::Knob::text("texture", "uvtemplate.DDS", "its texture (.bmp, .tga or .DDS)", nullptr,
+                                  {"uvtemplate.DDS", "uvmap.DDS"}),
                   ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 

@@ -19,7 +19,8 @@ using namespace glm;
 
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 11 - 2D Fonts",
-                 {ogl::cameraKnob(), ogl::Knob::text("text", "", "an extra line to print at (10, 400), size 30"),
+                 {ogl::cameraKnob(), ogl::Knob::text("text", "", "an extra line to print at (10, 400), size 30", nullptr,
+                                                   {"", "Hello", "x=1.5"}),
                   ogl::Knob::text("font", "Holstein.DDS", "font texture: 16x16 cells, .DDS, .tga or .bmp"),
                   ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();

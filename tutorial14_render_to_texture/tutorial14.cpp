@@ -3,6 +3,7 @@
 // further" items: a depth texture, a multisampled framebuffer, two render targets.
 #include <GL/glew.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -203,9 +204,11 @@ int main(int argc, char** argv) {
             targets.variant = variant;
             targets.samples = GLint(app.knobNumber("samples"));
             if (variant == "msaa" && targets.samples > maxSamples) {
-                app.fail("--samples " + std::to_string(targets.samples) + ": at most " + std::to_string(maxSamples) +
-                         " here");
-                break;
+                // Within the knob's range but past this renderer's: a slider moved there live must
+                // not end the lesson, so it draws with the most there are, and says so.
+                std::fprintf(stderr, "--samples %d: this renderer offers at most %d; drawing with %d\n",
+                             int(targets.samples), int(maxSamples), int(maxSamples));
+                targets.samples = maxSamples;
             }
             deleteTargets(targets);
             std::string error = makeTargets(targets, app.width(), app.height());

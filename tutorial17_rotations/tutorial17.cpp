@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
         glDisableVertexAttribArray(2);
 
         // The tweak bar's read-outs: #2's orientation shown as the quaternion it is.
-        if (app.uiShown()) {
+        if (app.showsValues()) {
             char text[96];
             std::snprintf(text, sizeof text, "w %.3f  x %.3f  y %.3f  z %.3f", gOrientation2.w, gOrientation2.x,
                           gOrientation2.y, gOrientation2.z);
