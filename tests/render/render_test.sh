@@ -20,4 +20,5 @@ grep -q '^renderer: llvmpipe' "$log" || fail "did not render on llvmpipe"
 ! grep -q 'GL error in' "$log" || fail "GL errors"
 [ -s "$png" ] || fail "no screenshot written"
 [ -f "$golden/$name.png" ] || fail "no golden $golden/$name.png (scripts/render-goldens.sh makes it)"
-"$build/tools/imgdiff" "$golden/$name.png" "$png" --diff "$out/$name.$backend.diff.png"
+# The golden comparison: tolerance and budget measured, in common/image.hpp (kGolden*).
+"$build/tools/imgdiff" "$golden/$name.png" "$png" --golden --diff "$out/$name.$backend.diff.png"

@@ -29,9 +29,12 @@ grep -q '^renderer: llvmpipe' "$log" || fail "did not render on llvmpipe"
 [ -s "$png" ] || fail "no screenshot written"
 if [[ " $* " =~ " --msaa "[1-9] ]]; then
   # A window's samples sit elsewhere in the pixel than an offscreen renderbuffer's: an edge pixel
-  # may differ by one sample of four (64/255), and only edge pixels may differ at all.
-  "$build/tools/imgdiff" "$golden/$name.png" "$png" --tolerance 64 --max-fail 0
-  "$build/tools/imgdiff" "$golden/$name.png" "$png" --max-fail 0.01 --diff "$out/$name.window.diff.png"
+  # may differ by one sample of four (64/255), and only edge pixels may differ at all. Measured
+  # (tutorial04_colored_cube-msaa4): max 61/255, 589 pixels over 8/255; without MSAA the base
+  # differs from the golden in 1317, so the budget of 900 still fails a window that ignored --msaa.
+  "$build/tools/imgdiff" "$golden/$name.png" "$png" --tolerance 64 --max-pixels 0
+  "$build/tools/imgdiff" "$golden/$name.png" "$png" --tolerance 8 --max-pixels 900 --diff "$out/$name.window.diff.png"
 else
-  "$build/tools/imgdiff" "$golden/$name.png" "$png" --diff "$out/$name.window.diff.png"
+  # The window's comparison: its tolerance and budget measured, in common/image.hpp.
+  "$build/tools/imgdiff" "$golden/$name.png" "$png" --golden-window --diff "$out/$name.window.diff.png"
 fi

@@ -42,13 +42,13 @@ ogl::Image load(const std::string& path) {
     return image;
 }
 
-// The golden rule: no more than 0.1 % of pixels off by more than 8/255.
+// The window's golden rule (common/image.hpp: kGoldenWindow*, measured).
 ::testing::AssertionResult sameWithinGoldenTolerance(const ogl::Image& a, const ogl::Image& b) {
-    ogl::ImageDiff d = ogl::compareImages(a, b, 8);
+    ogl::ImageDiff d = ogl::compareImages(a, b, ogl::kGoldenWindowTolerance);
     if (!d.sameSize)
         return ::testing::AssertionFailure() << "sizes differ: " << a.width << "x" << a.height << " vs " << b.width
                                              << "x" << b.height;
-    if (d.failFraction() > 0.001)
+    if (d.failing > ogl::kGoldenWindowMaxFailing)
         return ::testing::AssertionFailure() << d.failing << " of " << d.pixels << " pixels differ (PSNR " << d.psnr
                                              << " dB, max " << d.maxChannelDiff << ")";
     return ::testing::AssertionSuccess();
