@@ -7,7 +7,7 @@ target_compile_options(knob_walk PRIVATE ${OGL_WARNINGS})
 target_compile_definitions(knob_walk PRIVATE OGL_BUILD_DIR="${CMAKE_BINARY_DIR}")
 get_property(lessons GLOBAL PROPERTY OGL_LESSONS)
 add_dependencies(knob_walk ${lessons})
-set(OGL_WALKS 3 CACHE STRING "knob walks per lesson in ctest")
+set(OGL_WALKS 10 CACHE STRING "knob walks per lesson in ctest (the asan preset: 4)")
 # The playground and lessons 1 and 2 have no knobs: nothing to walk (knob_walk fails on a lesson
 # without knobs, so one that loses its declarations is caught).
 list(REMOVE_ITEM lessons playground tutorial01_window tutorial02_red_triangle)
