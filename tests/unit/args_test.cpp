@@ -146,3 +146,22 @@ TEST(Args, BenchmarkFlags) {
     EXPECT_FALSE(parse({"--benchmark", "--warmup", "330"}).ok);
     EXPECT_TRUE(parse({"--benchmark", "--warmup", "329"}).ok);
 }
+
+TEST(Args, ListKnobsGivesEachKnobsKindDefaultAndValuesOneALine) {
+    std::vector<ogl::Knob> knobs = {ogl::Knob::flag("shiny", "s"), ogl::Knob::choice("mode", "a", "m", {"a", "b"}),
+                                    ogl::Knob::integer("size", 8, "n", 1, 64), ogl::Knob::number("power", 0.5, "p", 0, 2),
+                                    ogl::Knob::vec3("color", "1,1,1", "c", 0, 1), ogl::Knob::vec3("pos", "0,0,0", "p"),
+                                    ogl::Knob::text("file", "a.obj", "f", nullptr, {"a.obj", "b.obj"})};
+    EXPECT_EQ(ogl::knobList(knobs),
+              "shiny\tflag\toff\ton|off\n"
+              "mode\tchoice\ta\ta|b\n"
+              "size\tnumber\t8\t1..64 whole\n"
+              "power\tnumber\t0.5\t0..2\n"
+              "color\tvec3\t1,1,1\t0..1\n"
+              "pos\tvec3\t0,0,0\t\n"
+              "file\ttext\ta.obj\ta.obj|b.obj\n");
+    ogl::ParseResult r = ogl::parseArgs({"--list-knobs"}, knobs, false);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(r.options.listKnobs);
+    EXPECT_NE(ogl::usage("x", "t", knobs).find("--list-knobs"), std::string::npos);
+}
