@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/controls.hpp"
 #include "common/dds_format.hpp"
 #include "lesson_runner.hpp"
 
@@ -183,17 +184,37 @@ TEST_P(PerBackend, IndexedDrawingDrawsTheSamePicture) {
     EXPECT_TRUE(indexed.output.find("indexed into") != std::string::npos) << indexed.output;
 }
 
-TEST_P(PerBackend, CameraFlagMovesTheView) {
+// --camera 0,0,8,180,0 puts the eye 8 m out on +Z, looking at the cube: it covers exactly the
+// square the controls' matrices project it onto (its front face), smaller than from the start
+// pose 5 m out.
+TEST_P(PerBackend, CameraFlagMovesTheViewToWhereTheControlsProjectTheCube) {
+    const std::string pose = "0,0,8,180,0";
     LessonRun start = renderLesson("tutorial06_keyboard_and_mouse", GetParam());
-    LessonRun moved = renderLesson("tutorial06_keyboard_and_mouse", GetParam(), "--camera 0,0,8,180,0");
+    LessonRun moved = renderLesson("tutorial06_keyboard_and_mouse", GetParam(), "--camera " + pose);
     ASSERT_EQ(start.exitCode, 0) << start.output;
     ASSERT_EQ(moved.exitCode, 0) << moved.output;
+    ogl::Controls c;
+    ASSERT_TRUE(c.setPose(pose));
+    ogl::InputState in;
+    in.width = W, in.height = H;
+    c.update(in);
+    const glm::mat4 mvp = c.projectionMatrix() * c.viewMatrix();
+    std::vector<glm::vec2> corners;
+    for (int i = 0; i < 8; ++i)
+        corners.push_back(toPixel(mvp, {i & 1 ? 1.f : -1.f, i & 2 ? 1.f : -1.f, i & 4 ? 1.f : -1.f}));
+    std::vector<glm::vec2> square = convexHull(corners);
+    ASSERT_EQ(square.size(), 4u) << "seen head-on: the front face's square";
+    int badIn, badOut, n;
+    checkCoverage(moved.image, square, [](const uint8_t* p) { return !isColor(p, kClear); }, badIn, badOut, n);
+    EXPECT_GT(n, 12000) << "the cube is in view";  // 16900 px: 130 px square, 2 px in
+    EXPECT_EQ(badIn, 0);
+    EXPECT_EQ(badOut, 0);
     // Farther away, the cube covers fewer pixels.
     auto covered = [](const ogl::Image& img) {
-        int n = 0;
+        int k = 0;
         for (int y = 0; y < img.height; ++y)
-            for (int x = 0; x < img.width; ++x) n += !isColor(img.at(x, y), kClear);
-        return n;
+            for (int x = 0; x < img.width; ++x) k += !isColor(img.at(x, y), kClear);
+        return k;
     };
     EXPECT_LT(covered(moved.image), covered(start.image) * 0.6);
 }

@@ -161,20 +161,32 @@ TEST(Lesson, ParticlesFastSortDrawsWhatStdSortDraws) {
 
 // Lesson 18: a health bar behind the camera is not drawn in the screen-space solutions (the text's
 // z < 0 test after the w division would draw it, mirrored). Looking away from it, only the clear
-// colour is left.
+// colour is left; turned round at the same place, the camera sees the bar drawn above the cube
+// (the top 60 % of the picture holds the bar alone: 2000 px, measured).
 TEST(Lesson, ScreenSpaceBillboardBehindTheCameraIsNotDrawn) {
-    for (const char* solution : {"2d", "fixed"}) {
-        LessonRun run = renderLesson("tutorial18_particles", "egl",
-                                     std::string("--variant billboards --camera 0,0.5,2,0,0 --billboard ") + solution);
-        ASSERT_EQ(run.exitCode, 0) << run.output;
+    auto drawn = [](const ogl::Image& image, int rows) {  // pixels other than the dark blue clear colour
         size_t other = 0;
-        for (size_t i = 0; i < run.image.rgb.size(); i += 3)
-            other += run.image.rgb[i] != 0 || run.image.rgb[i + 1] != 0 || run.image.rgb[i + 2] != 102;
-        EXPECT_EQ(other, 0u) << solution << ": pixels other than the dark blue clear colour";
+        for (int y = 0; y < rows; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const uint8_t* p = image.at(x, y);
+                other += p[0] != 0 || p[1] != 0 || p[2] != 102;
+            }
+        return other;
+    };
+    for (const char* solution : {"2d", "fixed"}) {
+        const std::string flags = std::string("--variant billboards --billboard ") + solution;
+        LessonRun away = renderLesson("tutorial18_particles", "egl", flags + " --camera 0,0.5,2,0,0");
+        LessonRun facing = renderLesson("tutorial18_particles", "egl", flags + " --camera 0,0.5,2,180,0");
+        ASSERT_EQ(away.exitCode, 0) << away.output;
+        ASSERT_EQ(facing.exitCode, 0) << facing.output;
+        EXPECT_EQ(drawn(away.image, away.image.height), 0u) << solution << ": drawn behind the camera";
+        EXPECT_GT(drawn(facing.image, facing.image.height * 3 / 5), 1000u) << solution << ": not drawn in front of it";
     }
 }
 
 namespace {
+const std::string kYard = "--scene yard --rate 6000 --dt 0.05 --frames 110";
+
 // Lesson 18's yard: the pixels other than the clear colour in the picture's bottom rows, below the
 // floor slab's front edge (particles that fell through the floor).
 size_t belowTheSlab(const ogl::Image& image) {
@@ -186,18 +198,56 @@ size_t belowTheSlab(const ogl::Image& image) {
         }
     return n;
 }
+
+// The particles' pixels (off by more than 8/255 from the empty yard) in the sky above the floor
+// and over the floor's top. Where particles are killed or hidden at the floor, both counts drop; where
+// they bounce, they gather over the floor's top.
+struct YardParticles {
+    size_t above = 0, onFloor = 0;
+};
+YardParticles yardParticles(const ogl::Image& empty, const ogl::Image& run) {
+    // The floor's top as the lesson lights it: its colour times 0.45 + 0.55 cos(sun), sun (0.3,1,0.5).
+    const glm::vec3 top = glm::vec3(0.35f, 0.45f, 0.3f) * (0.45f + 0.55f * glm::normalize(glm::vec3(0.3f, 1, 0.5f)).y);
+    auto is = [](const uint8_t* p, glm::vec3 c) {
+        for (int k = 0; k < 3; ++k)
+            if (std::abs(int(p[k]) - int(std::lround(c[k] * 255))) > 1) return false;
+        return true;
+    };
+    YardParticles n;
+    for (int x = 0; x < empty.width; ++x) {
+        int floorBottom = -1;  // the lowest row of the floor's top in this column
+        for (int y = 0; y < empty.height; ++y)
+            if (is(empty.at(x, y), top)) floorBottom = y;
+        for (int y = 0; y <= floorBottom; ++y) {
+            const uint8_t *e = empty.at(x, y), *p = run.at(x, y);
+            bool particle = false;
+            for (int k = 0; k < 3; ++k) particle = particle || std::abs(int(e[k]) - int(p[k])) > 8;
+            if (!particle) continue;
+            n.above += is(e, glm::vec3(0, 0, 0.4f));
+            n.onFloor += is(e, top);
+        }
+    }
+    return n;
+}
 }  // namespace
 
 // Lesson 18's yard: without collisions the particles fall through the floor and show below its
 // slab; with --collide planes none is ever below it, so under the slab (the picture's bottom rows,
-// below the slab's front edge) there is only the clear colour. The collision pass runs only then.
+// below the slab's front edge) there is only the clear colour. They are not lost at the floor:
+// more fly in the sky above it than when they fall through, and bouncing they gather over its
+// top, more than 1.6 times as many as pass in front of it falling (measured: sky 27404 px against
+// 23895, floor's top 2305 against 958). The collision pass runs only then.
 TEST(Lesson, ParticlesInTheYardStayAboveTheFloorOnlyWhenTheyCollide) {
-    const std::string yard = "--scene yard --rate 6000 --dt 0.05 --frames 110";
-    LessonRun through = renderLesson("tutorial18_particles", "egl", yard);
-    LessonRun bounced = renderLesson("tutorial18_particles", "egl", yard + " --collide planes");
-    for (const LessonRun* r : {&through, &bounced}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    LessonRun empty = renderLesson("tutorial18_particles", "egl", kYard + " --rate 0");
+    LessonRun through = renderLesson("tutorial18_particles", "egl", kYard);
+    LessonRun bounced = renderLesson("tutorial18_particles", "egl", kYard + " --collide planes");
+    for (const LessonRun* r : {&empty, &through, &bounced}) ASSERT_EQ(r->exitCode, 0) << r->output;
     EXPECT_GT(belowTheSlab(through.image), 100u) << "particles fell through the floor";
     EXPECT_EQ(belowTheSlab(bounced.image), 0u) << "none below the floor";
+    const YardParticles fell = yardParticles(empty.image, through.image);
+    const YardParticles bounce = yardParticles(empty.image, bounced.image);
+    EXPECT_GT(bounce.above, fell.above) << "particles in the air above the floor";
+    EXPECT_GT(bounce.onFloor, 1.6 * double(fell.onFloor)) << "particles gathered on the floor";
     const std::string stats = lessonPath("tutorial18_particles") + " --backend egl --size 64x64 --stats --frames 3";
     LessonRun fountain = runCommand(stats + " --collide planes");  // the fountain's scene: nothing to hit
     LessonRun inYard = runCommand(stats + " --scene yard --collide planes");
@@ -353,18 +403,34 @@ TEST(Lesson, GpuSimulationRunsOnlyItsOwnPassAndAddsLight) {
 // gpu). Falling on the floor's top, in view, they bounce as with --collide planes: none shows below
 // the slab, where without it they fall through. --collide planes on the GPU too. The depth pass
 // runs for depth collisions only; on the CPU the collision pass does, on the GPU none (its pass
-// collides).
+// collides). Each path keeps its particles in the sky above the floor and gathers them on it, as
+// --collide planes on the CPU does (measured against falling through with the same simulation,
+// sky and floor's top: gpu depth 29008 and 2827 px against 24675 and 1261, cpu depth 28129 and
+// 2142 against 23895 and 958, gpu planes 28290 and 3104).
 TEST(Lesson, ParticlesBounceOffTheDepthsTheCameraSeesAndOffTheBoxesOnTheGpu) {
-    const std::string yard = "--scene yard --rate 6000 --dt 0.05 --frames 110";
-    LessonRun through = renderLesson("tutorial18_particles", "egl", yard + " --sim gpu");
-    LessonRun gpuDepth = renderLesson("tutorial18_particles", "egl", yard + " --sim gpu --collide depth");
-    LessonRun cpuDepth = renderLesson("tutorial18_particles", "egl", yard + " --collide depth");
-    LessonRun gpuPlanes = renderLesson("tutorial18_particles", "egl", yard + " --sim gpu --collide planes");
-    for (const LessonRun* r : {&through, &gpuDepth, &cpuDepth, &gpuPlanes}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    LessonRun empty = renderLesson("tutorial18_particles", "egl", kYard + " --rate 0");
+    LessonRun through = renderLesson("tutorial18_particles", "egl", kYard + " --sim gpu");
+    LessonRun cpuThrough = renderLesson("tutorial18_particles", "egl", kYard);
+    LessonRun gpuDepth = renderLesson("tutorial18_particles", "egl", kYard + " --sim gpu --collide depth");
+    LessonRun cpuDepth = renderLesson("tutorial18_particles", "egl", kYard + " --collide depth");
+    LessonRun gpuPlanes = renderLesson("tutorial18_particles", "egl", kYard + " --sim gpu --collide planes");
+    for (const LessonRun* r : {&empty, &through, &cpuThrough, &gpuDepth, &cpuDepth, &gpuPlanes})
+        ASSERT_EQ(r->exitCode, 0) << r->output;
     EXPECT_GT(belowTheSlab(through.image), 100u) << "particles fell through the floor";
-    EXPECT_EQ(belowTheSlab(gpuDepth.image), 0u) << "none below the floor, --sim gpu --collide depth";
-    EXPECT_EQ(belowTheSlab(cpuDepth.image), 0u) << "none below the floor, --sim cpu --collide depth";
-    EXPECT_EQ(belowTheSlab(gpuPlanes.image), 0u) << "none below the floor, --sim gpu --collide planes";
+    const struct {
+        const char* what;
+        const LessonRun& run;
+        const LessonRun& fellThrough;
+    } paths[] = {{"--sim gpu --collide depth", gpuDepth, through},
+                 {"--sim cpu --collide depth", cpuDepth, cpuThrough},
+                 {"--sim gpu --collide planes", gpuPlanes, through}};
+    for (const auto& path : paths) {
+        EXPECT_EQ(belowTheSlab(path.run.image), 0u) << "none below the floor, " << path.what;
+        const YardParticles fell = yardParticles(empty.image, path.fellThrough.image),
+                            kept = yardParticles(empty.image, path.run.image);
+        EXPECT_GT(kept.above, fell.above) << "particles in the air above the floor, " << path.what;
+        EXPECT_GT(kept.onFloor, 1.6 * double(fell.onFloor)) << "particles gathered on the floor, " << path.what;
+    }
     const std::string stats = lessonPath("tutorial18_particles") + " --backend egl --size 64x64 --stats --frames 3 --scene yard";
     LessonRun gpu = runCommand(stats + " --sim gpu --collide depth"), cpu = runCommand(stats + " --collide depth");
     LessonRun planes = runCommand(stats + " --sim gpu --collide planes");
@@ -402,3 +468,4 @@ TEST(Lesson, GpuParticlesPickTheAtlasFrameOfTheirAgeAsTheCpuDoes) {
     EXPECT_LT(mismatch(gpu.image, cpu.image), 0.06) << "the same frames where the same particles are";
     EXPECT_GT(mismatch(plain.image, cpu.image), 0.08) << "the test tells frames apart";
 }
+

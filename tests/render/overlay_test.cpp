@@ -56,23 +56,42 @@ TEST(Overlay, DrawsOnlyInsideItsWindowOnEveryBackend) {
     }
 }
 
+// The overlay against its goldens within 2/255 in every pixel but those of the numbers that are
+// measured anew in each run: the frame-time plot with its median, and the passes' times (the
+// table's columns right of the pass names). Where those are, in the goldens' layout, measured
+// over three runs each: all the pixels that differ (1400 to 1800 at 2/255) lie inside these boxes.
 TEST(Overlay, MatchesItsGoldensWhereverItsNumbersAreNot) {
-    // The frame-time plot and the passes' times change from run to run (they are measured), so
-    // up to 2 % of the pixels may differ from the golden, where the text and plot lines are.
     struct Golden {
         std::string name, lesson, flags;
+        Rect plot, times;
     };
-    for (const Golden& g : {Golden{"tutorial16_shadowmaps-ui", "tutorial16_shadowmaps", kPose},
-                            Golden{"tutorial17_rotations-ui", "tutorial17_rotations", " --frames 30"}}) {
+    for (const Golden& g : {Golden{"tutorial16_shadowmaps-ui", "tutorial16_shadowmaps", kPose, {16, 64, 312, 56},
+                                   {104, 140, 128, 56}},
+                            Golden{"tutorial17_rotations-ui", "tutorial17_rotations", " --frames 30", {16, 64, 312, 56},
+                                   {56, 140, 128, 40}}}) {
         LessonRun run = renderLesson(g.lesson, "egl", "--ui on" + g.flags);
         ASSERT_EQ(run.exitCode, 0) << run.output;
         ogl::Image golden;
         std::string error;
         ASSERT_TRUE(ogl::readPNG(std::string(OGL_SOURCE_DIR) + "/tests/golden/" + g.name + ".png", golden, error))
             << error;
-        ogl::ImageDiff d = ogl::compareImages(golden, run.image, 8);
-        EXPECT_TRUE(d.sameSize) << g.name;
-        EXPECT_LE(d.failFraction(), 0.02) << g.name << ": " << d.failing << " pixels differ";
+        ASSERT_TRUE(ogl::compareImages(golden, run.image, 2).sameSize) << g.name;
+        size_t failing = 0, masked = 0;
+        for (int y = 0; y < golden.height; ++y)
+            for (int x = 0; x < golden.width; ++x) {
+                if (g.plot.inside(x, y) || g.times.inside(x, y)) {
+                    ++masked;
+                    continue;
+                }
+                const uint8_t *p = golden.at(x, y), *q = run.image.at(x, y);
+                for (int c = 0; c < 3; ++c)
+                    if (std::abs(int(p[c]) - int(q[c])) > 2) {
+                        ++failing;
+                        break;
+                    }
+            }
+        EXPECT_LT(masked, size_t(golden.width * golden.height) / 6) << g.name << ": the numbers are a small part";
+        EXPECT_EQ(failing, 0u) << g.name << ": pixels off by more than 2/255 outside the numbers";
     }
 }
 

@@ -7,6 +7,7 @@
 // pictures for every filter.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -20,6 +21,7 @@
 #include <glm/glm.hpp>
 
 #include "common/controls.hpp"
+#include "common/shadowbias.hpp"
 #include "lesson_runner.hpp"
 #include "tools/assetgen/room_thickwalls.hpp"
 
@@ -182,20 +184,151 @@ TEST(Tutorial16Shadows, WithoutShadowsTheShadowedAndOpenPointsLookAlike) {
     }
 }
 
-TEST(Tutorial16Shadows, EarlyBailingChangesOnlyShadowEdges) {
-    // Where 4 samples agree the other 12 would too: poisson16 and stratified with --early-bail
-    // may differ from all 16 samples only on the edges, which are a small part of the picture.
-    for (const char* filter : {"poisson16", "stratified"}) {
+namespace {
+
+// Where --show-visibility --filter hard (one comparison: white lit, 0.2 grey in shadow) has a shadow
+// edge: the scene's pixels, lit or shadowed, with a 4-neighbour of the other kind (the clear colour
+// is neither); and every pixel within `radius` of one (a square around it).
+std::vector<bool> nearShadowEdges(const ogl::Image& visibility, int radius) {
+    auto kind = [&](int x, int y) {  // 0 clear colour, 1 lit, 2 shadowed
+        const uint8_t* p = visibility.at(x, y);
+        return p[0] == 0 && p[1] == 0 && p[2] == 102 ? 0 : luma(p) > 153 ? 1 : 2;
+    };
+    std::vector<bool> near(size_t(W) * H, false);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const int k = kind(x, y);
+            bool edge = false;
+            for (glm::ivec2 d : {glm::ivec2(1, 0), glm::ivec2(0, 1)}) {
+                if (x + d.x >= W || y + d.y >= H) continue;
+                const int o = kind(x + d.x, y + d.y);
+                edge = edge || (k != 0 && o != 0 && o != k);
+            }
+            if (!edge) continue;  // the pair (x, y), its neighbour: both within 1 of the other
+            for (int v = std::max(0, y - radius); v <= std::min(H - 1, y + 1 + radius); ++v)
+                for (int u = std::max(0, x - radius); u <= std::min(W - 1, x + 1 + radius); ++u)
+                    near[size_t(v) * W + size_t(u)] = true;
+        }
+    return near;
+}
+
+// The pixels where a and b differ by more than 2/255 in a channel: how many, and how many of
+// them are not `near`.
+void differences(const ogl::Image& a, const ogl::Image& b, const std::vector<bool>& near, size_t& differ,
+                 size_t& away) {
+    differ = away = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const uint8_t *p = a.at(x, y), *q = b.at(x, y);
+            bool d = false;
+            for (int k = 0; k < 3; ++k) d = d || std::abs(int(p[k]) - int(q[k])) > 2;
+            differ += d, away += d && !near[size_t(y) * W + size_t(x)];
+        }
+}
+
+}  // namespace
+
+// Where 4 samples agree the other 12 would too, so --early-bail changes a pixel only on a shadow
+// edge: within 3 px of one in the hard shadows at the same pose (measured: within 1 px, for
+// each filter). Those edges' surroundings are a small part of the picture (4.0 %), and the flag
+// does change some pixels there: stratified takes 16 samples on edges instead of 4, poisson16
+// 16 where the first 4 disagree, and 4 where they agree but the 12 others would not quite.
+TEST(Tutorial16Shadows, EarlyBailingChangesSomePixelsAndOnlyOnShadowEdges) {
+    LessonRun hard = render("--filter hard --show-visibility");
+    ASSERT_EQ(hard.exitCode, 0) << hard.output;
+    const std::vector<bool> near = nearShadowEdges(hard.image, 3);
+    const size_t nearCount = size_t(std::count(near.begin(), near.end(), true));
+    EXPECT_GT(nearCount, size_t(W) * H / 100) << "the picture has shadow edges";  // 7847 px
+    EXPECT_LT(nearCount, size_t(W) * H / 20) << "and they are a small part of it";
+    // Pixels that differ by more than 2/255, measured: poisson16 90, stratified 846.
+    for (auto [filter, atLeast] : {std::pair<const char*, size_t>{"poisson16", 40}, {"stratified", 400}}) {
         LessonRun all = render(std::string("--filter ") + filter);
         LessonRun bail = render(std::string("--filter ") + filter + " --early-bail");
         ASSERT_EQ(all.exitCode, 0) << all.output;
         ASSERT_EQ(bail.exitCode, 0) << bail.output;
-        ogl::ImageDiff d = ogl::compareImages(all.image, bail.image, 2);
-        EXPECT_LT(d.failing, size_t(W) * H / 50) << filter;
-        if (std::string(filter) == "stratified") {  // 4 samples without the flag, 16 on edges with it
-            EXPECT_GT(d.failing, 0u) << "the flag takes more samples on the edges";
-        }
+        size_t differ = 0, away = 0;
+        differences(all.image, bail.image, near, differ, away);
+            EXPECT_GT(differ, atLeast) << filter << ": the flag changes the edges";
+        EXPECT_EQ(away, 0u) << filter << ": of " << differ << " changed pixels, these are off the shadow edges";
     }
+}
+
+namespace {
+
+// The room's surface the camera sees through pixel (x, y) (its centre): the point and the outward
+// normal of the nearest box face; false where the ray meets no box.
+bool surfaceAt(const Camera& cam, int x, int y, glm::vec3& point, glm::vec3& normal) {
+    glm::vec4 far = glm::inverse(cam.vp) * glm::vec4((x + 0.5f) / W * 2 - 1, 1 - (y + 0.5f) / H * 2, 1, 1);
+    const glm::vec3 o = cam.position, d = glm::normalize(glm::vec3(far) / far.w - o);
+    float best = std::numeric_limits<float>::infinity();
+    for (const assetgen::RoomBox& b : assetgen::kRoomBoxes) {
+        float t0 = 0, t1 = best;
+        int axis = -1;  // the axis of the face the ray enters by
+        for (int k = 0; k < 3 && t0 <= t1; ++k) {
+            if (d[k] == 0) {
+                if (o[k] < b.min[k] || o[k] > b.max[k]) t0 = t1 + 1;
+                continue;
+            }
+            float a = (b.min[k] - o[k]) / d[k], c = (b.max[k] - o[k]) / d[k];
+            if (std::min(a, c) > t0) t0 = std::min(a, c), axis = k;
+            t1 = std::min(t1, std::max(a, c));
+        }
+        if (t0 > t1 || axis < 0) continue;
+        best = t0, point = o + t0 * d, normal = glm::vec3(0), normal[axis] = d[axis] > 0 ? -1.0f : 1.0f;
+    }
+    return std::isfinite(best);
+}
+
+// Whether the directional light reaches every point of the face within `margin` of p (along it).
+bool litAround(glm::vec3 p, glm::vec3 n, float margin) {
+    const glm::vec3 u = n.x != 0 ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0), v = glm::cross(n, u);
+    for (float a : {-margin, 0.0f, margin})
+        for (float b : {-margin, 0.0f, margin})
+            if (blocked(p + a * u + b * v + 1e-3f * n, kLightInvDir, std::numeric_limits<float>::infinity()))
+                return false;
+    return true;
+}
+
+}  // namespace
+
+// --bias fixed against --bias slope, with --cull back: the map holds the lit faces themselves, so
+// the bias alone keeps them out of their own shadow. The floor (cosθ 0.70) gets 0.005 from one and
+// 0.00515 from the other: both clean. The +x faces, which the light grazes (cosθ 0.17), err by
+// 5.6 times a texel's depth step: fixed's 0.005 leaves them speckled, slope's 0.01 cures them.
+// Read on surfaces the light reaches (by the room's geometry, 5 cm from any shadow) through
+// --show-visibility: a speck is visibility below 250/255.
+TEST(Tutorial16Shadows, SlopeScaledBiasCuresTheAcneTheFixedOneLeavesWhereTheLightGrazes) {
+    const glm::vec3 l = glm::normalize(kLightInvDir);
+    ASSERT_NEAR(ogl::slopeScaledBias(l.y), 0.00515f, 1e-4f) << "the floor's";
+    ASSERT_EQ(ogl::slopeScaledBias(l.x), 0.01f) << "the +x faces': the largest";
+    Camera cam;
+    struct Specks {
+        size_t floor = 0, floorSpecks = 0, grazed = 0, grazedSpecks = 0;
+    };
+    auto specks = [&](const char* bias) {
+        LessonRun run = render(std::string("--show-visibility --cull back --bias ") + bias);
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        Specks s;
+        if (run.exitCode != 0) return s;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                glm::vec3 p(0), n(0);
+                if (!surfaceAt(cam, x, y, p, n) || !litAround(p, n, 0.05f)) continue;
+                const bool speck = run.image.at(x, y)[0] < 250;
+                if (n == glm::vec3(0, 1, 0)) s.floor++, s.floorSpecks += speck;
+                if (n == glm::vec3(1, 0, 0)) s.grazed++, s.grazedSpecks += speck;
+            }
+        return s;
+    };
+    const Specks fixed = specks("fixed"), slope = specks("slope");
+    // Measured: 98603 px of lit floor, 6 specks with either; 32928 px of lit +x faces, 25929
+    // specks with fixed, 0 with slope.
+    ASSERT_GT(fixed.floor, 50000u);
+    ASSERT_GT(fixed.grazed, 20000u);
+    EXPECT_LT(fixed.floorSpecks, fixed.floor / 200) << "fixed: the floor clean";
+    EXPECT_LT(slope.floorSpecks, slope.floor / 200) << "slope: the floor clean";
+    EXPECT_GT(fixed.grazedSpecks, fixed.grazed / 3) << "fixed: acne where the light grazes";
+    EXPECT_LT(slope.grazedSpecks, slope.grazed / 200) << "slope: none there";
 }
 
 namespace {
@@ -304,6 +437,7 @@ TEST(Tutorial16Shadows, MalformedKnobsFailClearlyAndAMapThatIsOffIsNotShown) {
     EXPECT_NE(fraction.output.find("whole number"), std::string::npos) << fraction.output;
     LessonRun tooBig = runCommand(lessonPath(kLesson) + " --backend egl --shadow-size 8192");
     EXPECT_EQ(tooBig.exitCode, 2) << tooBig.output;
+    EXPECT_NE(tooBig.output.find("from 256 to 4096, got '8192'"), std::string::npos) << tooBig.output;
 }
 
 namespace {

@@ -2,6 +2,7 @@
 // within a stated tolerance; where the text's formula fails a case, a test says so by name.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -150,7 +151,8 @@ TEST(Stability, TextRotateTowardsTurnsUpToTwiceMaxAngle) {
 // The camera after 10^6 simulated seconds of turning (one-second frames, 37 px each): the yaw
 // stays in [-π, π], keeps float precision (a 1 px turn still moves it by mouseSpeed), and
 // stays within 0.12 rad of a double-precision reference (10^6 float additions near π, each
-// rounded by at most half an ulp, 1.2e-7); the pitch never passes ±89.9°.
+// rounded by at most half an ulp, 1.2e-7); the pitch never passes ±89.9°. (The text's unbounded
+// yaw would be ~185,000 rad by then, where a float's ulp is 0.016 rad: a 1 px turn is lost.)
 TEST(Stability, CameraYawAndPitchAfterAMillionSecondsOfTurning) {
     ogl::Controls c;
     ogl::InputState in;
@@ -175,16 +177,6 @@ TEST(Stability, CameraYawAndPitchAfterAMillionSecondsOfTurning) {
     glm::mat4 v = c.viewMatrix();
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) ASSERT_TRUE(std::isfinite(v[i][j]));
-}
-
-// The text accumulates the yaw without bound: after the same million seconds it is ~185,000
-// rad, where a float's ulp is 0.016 rad, so a 1 px turn (0.005 rad) is lost altogether.
-TEST(Stability, TextUnboundedYawLosesSmallTurnsAfterLongTurning) {
-    float horizontalAngle = 3.14f;
-    for (int second = 0; second < 1000000; ++second) horizontalAngle += 0.005f * 37.0f;
-    float before = horizontalAngle;
-    horizontalAngle += 0.005f * 1.0f;
-    EXPECT_EQ(horizontalAngle, before);
 }
 
 // Tangent bases of degenerate triangles: finite, unit tangents orthogonal to the normal.
@@ -233,15 +225,13 @@ TEST(Stability, IndexerMergesSignedZerosAndNaNs) {
 }
 
 // The slope-scaled shadow bias for every cosθ in [0, 1] (and past it): finite, within
-// [0, maxBias], never increasing with cosθ. The text's 0.005·tan(acos(cosθ)) is infinite at 0.
-TEST(Stability, SlopeScaledBiasIsFiniteAndClamped) {
+// [0, maxBias], never increasing with cosθ, and the text's clamp(0.005·tan(acos(cosθ)), 0, 0.01)
+// (in double) wherever that is finite. At cosθ = 0 it is maxBias: the text's float tan(acos(0))
+// is about -2e7 there (acos rounds past π/2), which its clamp turns into no bias at all.
+TEST(Stability, SlopeScaledBiasIsTheTextsFormulaFiniteAndClamped) {
     float previous = ogl::slopeScaledBias(0.0f);
     EXPECT_EQ(previous, 0.01f);
-    // The text's formula at cosθ = 0: acos(0) rounds just past π/2 in float, so tan is about
-    // -2e7 and the text's clamp(bias, 0, 0.01) gives NO bias exactly where it is needed most.
-    float text = 0.005f * std::tan(std::acos(0.0f));
-    EXPECT_GT(std::fabs(text), 1e4f);
-    EXPECT_EQ(glm::clamp(text, 0.0f, 0.01f), 0.0f);
+    double worst = 0;
     for (int i = 0; i <= 1000000; ++i) {
         float c = float(i) / 1000000.0f;
         float b = ogl::slopeScaledBias(c);
@@ -250,7 +240,13 @@ TEST(Stability, SlopeScaledBiasIsFiniteAndClamped) {
         ASSERT_LE(b, 0.01f);
         ASSERT_LE(b, previous) << c;
         previous = b;
+        if (i > 0) {  // the text's formula, where it is finite
+            double text = std::clamp(0.005 * std::tan(std::acos(double(c))), 0.0, 0.01);
+            worst = std::max(worst, std::fabs(b - text));
+        }
     }
+    EXPECT_LT(worst, 1e-8) << "the text's formula, where it is finite";
+    EXPECT_NEAR(ogl::slopeScaledBias(0.5f), 0.005 * std::sqrt(3.0), 1e-8) << "60°: 0.005·tan(60°)";
     for (float c : {-1.0f, 2.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min()})
         EXPECT_TRUE(std::isfinite(ogl::slopeScaledBias(c)) && ogl::slopeScaledBias(c) <= 0.01f) << c;
 }
@@ -295,6 +291,9 @@ TEST(Stability, BillboardsBehindTheCameraAreRejectedBeforeTheDivide) {
     const Case cases[] = {{{0, 0, 0}, true},    {{1, 1, 0}, true},      {{0, 0, 5}, false},
                           {{0, 0, 5.05f}, false}, {{0, 0, 10}, false},   {{3, -2, 50}, false},
                           {{0, 0, 4.95f}, true},  {{0, 0, 1e30f}, false}};
+    // A case of the text's failure, so that the table holds one: behind the camera, yet z/w > 0.
+    glm::vec4 behind = vp * glm::vec4(0, 0, 10, 1);
+    ASSERT_TRUE(behind.w <= 0.0f && !(behind.z / behind.w < 0.0f));
     for (const Case& c : cases) {
         glm::vec2 ndc(0);
         bool ok = ogl::billboardScreenPosition(vp, c.p, ndc);
@@ -303,7 +302,4 @@ TEST(Stability, BillboardsBehindTheCameraAreRejectedBeforeTheDivide) {
             EXPECT_TRUE(std::isfinite(ndc.x) && std::isfinite(ndc.y));
         }
     }
-    glm::vec4 behind = vp * glm::vec4(0, 0, 10, 1);
-    EXPECT_LE(behind.w, 0.0f);
-    EXPECT_FALSE(behind.z / behind.w < 0.0f) << "the text's z < 0 test would draw this point";
 }

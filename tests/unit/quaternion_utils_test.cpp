@@ -35,9 +35,6 @@ glm::quat randomRotation(std::mt19937& rng) {
     return glm::normalize(q);
 }
 
-// The text's similarity test, as printed.
-bool textSimilar(glm::quat a, glm::quat b) { return std::abs(glm::dot(a, b) - 1.0f) < 0.001f; }
-
 void expectMaps(glm::quat q, glm::vec3 from, glm::vec3 to, double tolerance = 1e-5) {
     EXPECT_LT(dist(q * glm::normalize(from), glm::normalize(to)), tolerance)
         << "from " << from.x << "," << from.y << "," << from.z << " to " << to.x << "," << to.y << "," << to.z;
@@ -129,14 +126,11 @@ TEST(RotationBetweenVectors, ZeroOrNonFiniteInputGivesIdentity) {
     }
 }
 
-TEST(TextRotationBetweenVectors, With180AsRadiansDoesNotTurnOppositeVectors) {
-    // The text's angleAxis(180.0f, axis) meant degrees (GLM <= 0.9.5); GLM 0.9.9 turns 180 rad,
-    // which is 233° (180 mod 2π): X lands far from -X.
-    glm::quat as180 = glm::angleAxis(180.0f, glm::normalize(glm::cross(Z, X)));
-    EXPECT_NEAR(glm::degrees(ogl::angleBetween(glm::quat(1, 0, 0, 0), as180)), 360.0f - 233.24f, 0.01f);
-    EXPECT_GT(dist(as180 * X, -X), 0.85);
-    // With π, as ogl::baseline writes it, the exactly opposite case works.
-    EXPECT_LT(dist(ogl::baseline::RotationBetweenVectors(X, -X) * X, -X), 1e-6);
+TEST(TextRotationBetweenVectors, TurnsExactlyOppositeVectorsByAHalfTurn) {
+    // The text's angleAxis(180.0f, axis) meant degrees (GLM <= 0.9.5); GLM 0.9.9 would turn 180 rad
+    // (233°). The baseline writes π, so that what it is measured for is the text's other faults.
+    for (glm::vec3 v : {X, -Y, glm::normalize(glm::vec3(1, 2, 3))})
+        EXPECT_LT(dist(ogl::baseline::RotationBetweenVectors(v, -v) * v, -v), 1e-6);
 }
 
 TEST(TextRotationBetweenVectors, SnapsNearlyOppositeDestinationsToMinusStart) {
@@ -341,11 +335,10 @@ TEST(TextRotateTowards, FreezesBelowOneMilliradianPerCall) {
 
 // ---- The cookbook ----------------------------------------------------------------------
 
-TEST(SameRotation, QAndMinusQAreTheSameUnlikeTheTextsDotTest) {
+TEST(SameRotation, CountsQAndMinusQAsOneRotationAndHoldsToItsTolerance) {
+    // The text's abs(dot(a, b) - 1) < 0.001 calls q and -q (dot -1) different.
     glm::quat q = glm::angleAxis(2.0f, glm::normalize(glm::vec3(1, 2, 3)));
     EXPECT_TRUE(ogl::sameRotation(q, -q));
-    EXPECT_FALSE(textSimilar(q, -q));  // dot = -1
-    EXPECT_TRUE(textSimilar(q, q));
     EXPECT_FALSE(ogl::sameRotation(q, glm::angleAxis(2.01f, glm::normalize(glm::vec3(1, 2, 3)))));
     EXPECT_TRUE(ogl::sameRotation(q, glm::angleAxis(2.01f, glm::normalize(glm::vec3(1, 2, 3))), 0.011f));
 }
@@ -368,10 +361,11 @@ TEST(RotatePoint, AboutTheOriginAndAboutAnotherCentre) {
     EXPECT_LT(dist(ogl::rotatePoint(q, glm::vec3(1, 0, 0), glm::vec3(1, 0, 0)), glm::vec3(1, 0, 0)), 1e-6);
 }
 
-TEST(Interpolate, TakesTheShortPathWhereMixDoesNot) {
-    glm::quat a(1, 0, 0, 0), b = -glm::angleAxis(kPi / 2, Y);  // a 90° turn, stored as its negative
+TEST(Interpolate, TakesTheShortPathAtConstantSpeed) {
+    // A 90° turn stored as its negative: glm::mix would go the long way, 135° at the half.
+    glm::quat a(1, 0, 0, 0), b = -glm::angleAxis(kPi / 2, Y);
     EXPECT_NEAR(ogl::angleBetween(a, ogl::interpolate(a, b, 0.5f)), kPi / 4, 1e-5f);
-    EXPECT_NEAR(ogl::angleBetween(a, glm::mix(a, b, 0.5f)), 3 * kPi / 4, 1e-4f);  // the long way
+    EXPECT_NEAR(ogl::angleBetween(b, ogl::interpolate(a, b, 0.5f)), kPi / 4, 1e-5f) << "halfway along it";
     EXPECT_TRUE(ogl::sameRotation(ogl::interpolate(a, b, 0.0f), a, 1e-6f));
     EXPECT_TRUE(ogl::sameRotation(ogl::interpolate(a, b, 1.0f), b, 1e-6f));
     EXPECT_TRUE(ogl::sameRotation(ogl::interpolate(b, b, 0.3f), b, 0.0f));
