@@ -17,39 +17,16 @@ static void note(GLNameKind kind, GLsizei n, const GLuint* names) {
 GLuint highestGLName(GLNameKind kind) { return g_highest[int(kind)]; }
 
 // GLEW's entry points are pointers: each is replaced by one that calls the real function and
-// notes the names it returned.
-static PFNGLGENBUFFERSPROC realGenBuffers;
-static PFNGLGENVERTEXARRAYSPROC realGenVertexArrays;
-static PFNGLGENFRAMEBUFFERSPROC realGenFramebuffers;
-static PFNGLGENRENDERBUFFERSPROC realGenRenderbuffers;
-static PFNGLGENSAMPLERSPROC realGenSamplers;
-static PFNGLGENQUERIESPROC realGenQueries;
+// notes the names it returned. The glGen* functions share one signature.
+using GenNames = void(GLAPIENTRY*)(GLsizei, GLuint*);
+static GenNames realGen[int(GLNameKind::Count)];
 static PFNGLCREATEPROGRAMPROC realCreateProgram;
 static PFNGLCREATESHADERPROC realCreateShader;
 
-static void GLAPIENTRY genBuffers(GLsizei n, GLuint* names) {
-    realGenBuffers(n, names);
-    note(GLNameKind::Buffer, n, names);
-}
-static void GLAPIENTRY genVertexArrays(GLsizei n, GLuint* names) {
-    realGenVertexArrays(n, names);
-    note(GLNameKind::VertexArray, n, names);
-}
-static void GLAPIENTRY genFramebuffers(GLsizei n, GLuint* names) {
-    realGenFramebuffers(n, names);
-    note(GLNameKind::Framebuffer, n, names);
-}
-static void GLAPIENTRY genRenderbuffers(GLsizei n, GLuint* names) {
-    realGenRenderbuffers(n, names);
-    note(GLNameKind::Renderbuffer, n, names);
-}
-static void GLAPIENTRY genSamplers(GLsizei n, GLuint* names) {
-    realGenSamplers(n, names);
-    note(GLNameKind::Sampler, n, names);
-}
-static void GLAPIENTRY genQueries(GLsizei n, GLuint* names) {
-    realGenQueries(n, names);
-    note(GLNameKind::Query, n, names);
+template <GLNameKind kind>
+static void GLAPIENTRY genNames(GLsizei n, GLuint* names) {
+    realGen[int(kind)](n, names);
+    note(kind, n, names);
 }
 static GLuint GLAPIENTRY createProgram() {
     GLuint name = realCreateProgram();
@@ -62,8 +39,8 @@ static GLuint GLAPIENTRY createShader(GLenum type) {
     return name;
 }
 
-template <typename F>
-static void wrap(F& glewPointer, F& real, F tracked) {
+template <typename F, typename G>
+static void wrap(F& glewPointer, G& real, G tracked) {
     if (glewPointer == tracked || !glewPointer) return;  // a second App in one process, or no function
     real = glewPointer;
     glewPointer = tracked;
@@ -71,12 +48,12 @@ static void wrap(F& glewPointer, F& real, F tracked) {
 
 void trackGLNames() {
     std::fill(std::begin(g_highest), std::end(g_highest), 0u);
-    wrap(__glewGenBuffers, realGenBuffers, genBuffers);
-    wrap(__glewGenVertexArrays, realGenVertexArrays, genVertexArrays);
-    wrap(__glewGenFramebuffers, realGenFramebuffers, genFramebuffers);
-    wrap(__glewGenRenderbuffers, realGenRenderbuffers, genRenderbuffers);
-    wrap(__glewGenSamplers, realGenSamplers, genSamplers);
-    wrap(__glewGenQueries, realGenQueries, genQueries);
+    wrap(__glewGenBuffers, realGen[int(GLNameKind::Buffer)], genNames<GLNameKind::Buffer>);
+    wrap(__glewGenVertexArrays, realGen[int(GLNameKind::VertexArray)], genNames<GLNameKind::VertexArray>);
+    wrap(__glewGenFramebuffers, realGen[int(GLNameKind::Framebuffer)], genNames<GLNameKind::Framebuffer>);
+    wrap(__glewGenRenderbuffers, realGen[int(GLNameKind::Renderbuffer)], genNames<GLNameKind::Renderbuffer>);
+    wrap(__glewGenSamplers, realGen[int(GLNameKind::Sampler)], genNames<GLNameKind::Sampler>);
+    wrap(__glewGenQueries, realGen[int(GLNameKind::Query)], genNames<GLNameKind::Query>);
     wrap(__glewCreateProgram, realCreateProgram, createProgram);
     wrap(__glewCreateShader, realCreateShader, createShader);
 }

@@ -35,7 +35,7 @@ endforeach()
 
 # Checks from first principles, and how the lessons behave as programs (files, flags).
 add_executable(render_checks firstprinciples_test.cpp lessons_test.cpp text_test.cpp shadow_test.cpp knobs_test.cpp
-  overlay_test.cpp shadow_truth_test.cpp golden_cases_test.cpp flags_test.cpp lesson_runner.cpp)
+  overlay_test.cpp shadow_truth_test.cpp golden_cases_test.cpp flags_test.cpp lesson_runner.cpp run_command.cpp)
 target_link_libraries(render_checks PRIVATE ogl_common shadow_truth GTest::gtest_main)
 target_compile_options(render_checks PRIVATE ${OGL_WARNINGS})
 target_compile_definitions(render_checks PRIVATE OGL_BUILD_DIR="${CMAKE_BINARY_DIR}" OGL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

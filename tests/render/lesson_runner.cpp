@@ -24,20 +24,6 @@ double benchmarkPassNumber(const std::string& output, const std::string& pass, c
     return std::atof(output.c_str() + value + field.size() + 3);
 }
 
-LessonRun runCommand(const std::string& command, int timeoutSeconds) {
-    LessonRun run;
-    std::string full = "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe timeout " + std::to_string(timeoutSeconds) +
-                       " sh -c '" + command + "' 2>&1";
-    FILE* pipe = popen(full.c_str(), "r");
-    if (!pipe) return run;
-    char buf[4096];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) run.output.append(buf, n);
-    int status = pclose(pipe);
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
-}
-
 LessonRun renderLesson(const std::string& lesson, const std::string& backend, const std::string& flags) {
     static int counter = 0;
     std::string png = tempPath(lesson + "_" + backend + "_" + std::to_string(counter++) + ".png");

@@ -3,17 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "common/image.hpp"
+#include "run_command.hpp"
 
-struct LessonRun {
-    int exitCode = -1;
-    std::string output;  // stdout and stderr together
-    ogl::Image image;    // the screenshot, when one was written
-};
 
 std::string lessonPath(const std::string& lesson);
-// Runs `command` through the shell with a time limit; exit code 124 means it timed out.
-LessonRun runCommand(const std::string& command, int timeoutSeconds = 120);
 // Runs the lesson on `backend` at 512x384 with the extra flags and loads its screenshot; a run
 // that exits 0 without a readable screenshot fails the calling test.
 LessonRun renderLesson(const std::string& lesson, const std::string& backend, const std::string& flags = "");

@@ -1,6 +1,6 @@
 # Random knob walks (knob_walk.cpp): a fixed set of seeds for every lesson, in each preset.
 # More: build/tests/walk/knob_walk --lesson NAME --walks N --seed S.
-add_executable(knob_walk knob_walk.cpp)
+add_executable(knob_walk knob_walk.cpp ${CMAKE_SOURCE_DIR}/tests/render/run_command.cpp)
 target_link_libraries(knob_walk PRIVATE ogl_common)
 target_include_directories(knob_walk PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_options(knob_walk PRIVATE ${OGL_WARNINGS})

@@ -11,7 +11,6 @@
 // A failing walk prints its seed and the two command lines that replay it.
 //
 // usage: knob_walk --lesson NAME [--walks N] [--seed S] [--changes K] [--build DIR] [--backend B]
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -26,6 +25,7 @@
 
 #include "common/args.hpp"
 #include "common/image.hpp"
+#include "tests/render/run_command.hpp"
 
 namespace {
 
@@ -51,24 +51,6 @@ std::string quote(const std::string& s) {
     std::string q = "'";
     for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q + "'";
-}
-
-struct Run {
-    int exitCode = -1;
-    std::string output;
-};
-
-Run run(const std::string& command) {
-    Run r;
-    std::string full = "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe timeout 300 " + command + " 2>&1";
-    FILE* pipe = popen(full.c_str(), "r");
-    if (!pipe) return r;
-    char buf[4096];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-    int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
 }
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -216,7 +198,7 @@ int main(int argc, char** argv) {
     }
     if (lesson.empty()) return usage();
     const std::string exe = build + "/" + lesson + "/" + lesson;
-    Run listed = run(exe + " --list-knobs");
+    LessonRun listed = runCommand(exe + " --list-knobs");
     std::vector<KnobDecl> knobs;
     for (const std::string& line : split(listed.output, '\n')) {
         std::vector<std::string> f = split(line, '\t');
@@ -259,7 +241,7 @@ int main(int argc, char** argv) {
         const std::string freshCmd = common + " --screenshot " + freshPng + flagsFor(knobs, values);
         std::string why;
         std::filesystem::remove(walkPng);
-        Run walked = run(walkCmd);
+        LessonRun walked = runCommand(walkCmd, 300);
         ogl::Image walkImage, freshImage;
         std::string error;
         if (walked.exitCode != 0) why = "the walk exited " + std::to_string(walked.exitCode) + ":\n" + walked.output;
@@ -271,7 +253,7 @@ int main(int argc, char** argv) {
                 why = checkParticleValues(walked.output, changes, defaults["max-particles"]);
         } else {
             std::filesystem::remove(freshPng);
-            Run fresh = run(freshCmd);
+            LessonRun fresh = runCommand(freshCmd, 300);
             if (fresh.exitCode != 0) why = "the fresh run exited " + std::to_string(fresh.exitCode) + ":\n" + fresh.output;
             else if (!ogl::readPNG(freshPng, freshImage, error)) why = error;
             else if (!sameBits(walkImage, freshImage)) {

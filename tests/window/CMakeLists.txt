@@ -16,7 +16,8 @@ foreach(line ${case_lines})
   set_tests_properties(window.${name} PROPERTIES LABELS "render;window;window-case" TIMEOUT 300)
 endforeach()
 
-add_executable(window_checks window_test.cpp xsession.cpp ${CMAKE_SOURCE_DIR}/tests/render/lesson_runner.cpp)
+add_executable(window_checks window_test.cpp xsession.cpp ${CMAKE_SOURCE_DIR}/tests/render/lesson_runner.cpp
+  ${CMAKE_SOURCE_DIR}/tests/render/run_command.cpp)
 target_link_libraries(window_checks PRIVATE ogl_common GTest::gtest_main)
 target_include_directories(window_checks PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_options(window_checks PRIVATE ${OGL_WARNINGS})
