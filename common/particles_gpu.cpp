@@ -100,8 +100,9 @@ std::string GpuParticleSystem::simulate(double dt, const DepthCollision* collisi
         count_ -= batches_.front().count;
         batches_.pop_front();
     }
-    GLint lessonVertexArray = 0;
+    GLint lessonVertexArray = 0, lessonProgram = 0;  // put back after the step, as they were
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &lessonVertexArray);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &lessonProgram);
     glUseProgram(program);
     glUniform1f(glGetUniformLocation(program, "dt"), delta);
     glUniform1f(glGetUniformLocation(program, "gravity"), gravity_);
@@ -133,6 +134,7 @@ std::string GpuParticleSystem::simulate(double dt, const DepthCollision* collisi
     glDisable(GL_RASTERIZER_DISCARD);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
     glBindVertexArray(GLuint(lessonVertexArray));
+    glUseProgram(GLuint(lessonProgram));
     current_ = 1 - current_;
     return "";
 }

@@ -31,6 +31,9 @@ TEST_F(GpuParticles, SameLivePositionsAsTheCpuWithinRounding) {
         gpu.simulate(dt);
     }
     ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    GLint current = -1;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+    EXPECT_EQ(current, 0) << "a step leaves the caller's program current, as it found it";
     EXPECT_GT(gpu.spawned(), uint64_t(settings.maxParticles)) << "the ring wrapped";
     ASSERT_EQ(gpu.ParticlesCount(), cpu.ParticlesCount());
     std::vector<glm::vec4> positions = gpu.readPositions();
