@@ -35,7 +35,7 @@ endforeach()
 
 # Checks from first principles, and how the lessons behave as programs (files, flags).
 add_executable(render_checks firstprinciples_test.cpp lessons_test.cpp text_test.cpp shadow_test.cpp knobs_test.cpp
-  overlay_test.cpp shadow_truth_test.cpp golden_cases_test.cpp flags_test.cpp lesson_runner.cpp run_command.cpp)
+  overlay_test.cpp shadow_truth_test.cpp golden_cases_test.cpp flags_test.cpp lesson_runner.cpp run_command.cpp cases.cpp)
 target_link_libraries(render_checks PRIVATE ogl_common shadow_truth GTest::gtest_main)
 target_compile_options(render_checks PRIVATE ${OGL_WARNINGS})
 target_compile_definitions(render_checks PRIVATE OGL_BUILD_DIR="${CMAKE_BINARY_DIR}" OGL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -43,3 +43,10 @@ add_dependencies(render_checks imgdiff)
 get_property(lessons GLOBAL PROPERTY OGL_LESSONS)
 add_dependencies(render_checks ${lessons})
 gtest_discover_tests(render_checks PROPERTIES LABELS render DISCOVERY_TIMEOUT 30)
+
+# The window cases' check that a picture is nearer its own golden than its base's (window_case.sh).
+add_executable(nearer_than_base nearer_than_base.cpp cases.cpp run_command.cpp)
+target_link_libraries(nearer_than_base PRIVATE ogl_common)
+target_include_directories(nearer_than_base PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_options(nearer_than_base PRIVATE ${OGL_WARNINGS})
+set_target_properties(nearer_than_base PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)

@@ -1,96 +1,25 @@
 // Every render case must differ from its base by far more than the golden comparison lets
-// through, so that no case can pass with its flag ignored (issue 26). A case's base is the case of
-// the same lesson whose flags are the largest proper subset of its own (poisson16-early-bail's is
-// poisson16); where cases.txt has none, the lesson run with only the case's pose and time flags
-// (--camera, --frames, --dt), rendered here. A case with only those flags is a base itself.
+// through, so that no case can pass with its flag ignored (issue 26). A case's base (cases.hpp)
+// is the case of the same lesson whose flags are the largest proper subset of its own; where
+// cases.txt has none, the lesson run with only the case's pose and time flags (--camera, --frames,
+// --dt), rendered here. A case with only those flags is a base itself and is not listed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <map>
-#include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "cases.hpp"
 #include "common/image.hpp"
 #include "lesson_runner.hpp"
 
-namespace {
-
-struct GoldenCase {
-    std::string name, lesson;
-    std::vector<std::string> flags;     // as in cases.txt
-    std::set<std::string> pairs;        // "--flag value" or "--flag", for the subset test
-    std::string sameAsBase;             // why its picture equals its base, when it does by design
-};
-
 void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 
-// "--name default" for each knob of the lesson (its --list-knobs).
-const std::set<std::string>& knobDefaults(const std::string& lesson) {
-    static std::map<std::string, std::set<std::string>> cache;
-    auto [it, fresh] = cache.try_emplace(lesson);
-    if (!fresh) return it->second;
-    std::istringstream lines(runCommand(lessonPath(lesson) + " --list-knobs").output);
-    std::string line;
-    while (std::getline(lines, line)) {
-        std::istringstream fields(line);
-        std::string name, kind, def;
-        std::getline(fields, name, '\t');
-        std::getline(fields, kind, '\t');
-        std::getline(fields, def, '\t');
-        it->second.insert(kind == "flag" ? "--" + name + (def == "on" ? "" : " off") : "--" + name + " " + def);
-    }
-    return it->second;
-}
-
-std::vector<GoldenCase> readCases() {
-    std::vector<GoldenCase> cases;
-    std::ifstream in(std::string(OGL_SOURCE_DIR) + "/tests/render/cases.txt");
-    std::string line;
-    std::map<std::string, std::string> sameAsBase;
-    while (std::getline(in, line)) {
-        const std::string marker = "# same-as-base ";
-        if (line.rfind(marker, 0) == 0) {
-            size_t colon = line.find(':');
-            sameAsBase[line.substr(marker.size(), colon - marker.size())] = line.substr(colon + 2);
-        }
-        if (line.empty() || line[0] == '#') continue;
-        // cases.txt quotes only one value ("Hello, world! àéç"): split on spaces outside quotes.
-        std::vector<std::string> words;
-        std::string word;
-        bool quoted = false;
-        for (char c : line) {
-            if (c == '"') quoted = !quoted;
-            else if (c == ' ' && !quoted) {
-                if (!word.empty()) words.push_back(word);
-                word.clear();
-            } else word += c;
-        }
-        if (!word.empty()) words.push_back(word);
-        GoldenCase c{words[0], words[1], {words.begin() + 2, words.end()}, {}, sameAsBase[words[0]]};
-        const std::set<std::string>& defaults = knobDefaults(c.lesson);
-        for (size_t i = 0; i < c.flags.size(); ++i) {
-            bool hasValue = i + 1 < c.flags.size() && c.flags[i + 1].rfind("--", 0) != 0;
-            std::string pair = hasValue ? c.flags[i] + " " + c.flags[i + 1] : c.flags[i];
-            if (!defaults.count(pair)) c.pairs.insert(pair);  // a knob set to its default changes nothing
-            if (hasValue) ++i;
-        }
-        cases.push_back(c);
-    }
-    return cases;
-}
+namespace {
 
 const std::vector<GoldenCase>& allCases() {
-    static const std::vector<GoldenCase> cases = readCases();
+    static const std::vector<GoldenCase> cases = readCases(OGL_SOURCE_DIR, OGL_BUILD_DIR);
     return cases;
-}
-
-bool isPose(const std::string& pair) {
-    for (const char* f : {"--camera ", "--frames ", "--dt "})
-        if (pair.rfind(f, 0) == 0) return true;
-    return false;
 }
 
 // The cases that set a flag beyond the pose (the others are their lessons' bases).
@@ -107,12 +36,7 @@ class GoldenCaseBase : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(GoldenCaseBase, DiffersFromItsBaseByTenTimesWhatTheComparisonLetsThrough) {
     const GoldenCase& c = GetParam();
-    const GoldenCase* base = nullptr;
-    for (const GoldenCase& other : allCases()) {
-        if (other.lesson != c.lesson || other.pairs.size() >= c.pairs.size()) continue;
-        if (!std::includes(c.pairs.begin(), c.pairs.end(), other.pairs.begin(), other.pairs.end())) continue;
-        if (!base || other.pairs.size() > base->pairs.size()) base = &other;
-    }
+    const GoldenCase* base = findBase(allCases(), c);
     ogl::Image golden, baseImage;
     std::string error, baseName;
     ASSERT_TRUE(ogl::readPNG(std::string(OGL_SOURCE_DIR) + "/tests/golden/" + c.name + ".png", golden, error)) << error;

@@ -38,3 +38,6 @@ else
   # The window's comparison: its tolerance and budget measured, in common/image.hpp.
   "$build/tools/imgdiff" "$golden/$name.png" "$png" --golden-window --diff "$out/$name.window.diff.png"
 fi
+# And nearer its own golden than its base's: a window that ignored a flag whose effect is within
+# the budget above (early-bail, --cull back) still fails here.
+"$build/tools/nearer_than_base" "$golden/../.." "$build" "$name" "$png"
