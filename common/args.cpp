@@ -427,4 +427,19 @@ std::string knobList(const std::vector<Knob>& knobs) {
     return s;
 }
 
+std::vector<KnobListing> parseKnobList(const std::string& text) {
+    std::vector<KnobListing> list;
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+        std::vector<std::string> f;
+        size_t start = 0;
+        for (size_t tab; (tab = line.find('\t', start)) != std::string::npos; start = tab + 1)
+            f.push_back(line.substr(start, tab - start));
+        f.push_back(line.substr(start));
+        if (f.size() == 4) list.push_back({f[0], f[1], f[2], f[3]});
+    }
+    return list;
+}
+
 }  // namespace ogl

@@ -81,6 +81,11 @@ std::string usage(const std::string& program, const std::string& title, const st
 // "on|off", a Choice's "a|b|c", a Number's "min..max" (with " whole" for integers), a Vec3's
 // "min..max" or "", a Text's examples "a|b". For tools that walk or document the knobs.
 std::string knobList(const std::vector<Knob>& knobs);
+// Reads knobList's text back: one entry a well-formed line, in order.
+struct KnobListing {
+    std::string name, kind, defaultValue, values;
+};
+std::vector<KnobListing> parseKnobList(const std::string& text);
 
 // Helpers the lessons' knobs use too.
 bool parseNumber(const std::string& s, double& out);

@@ -505,9 +505,11 @@ struct Particles {
         for (auto& container : ParticlesContainers) ParticlesCount += container->ParticlesCount();
         if (app.showsValues()) {  // the overlay's read-outs (and --stats's, which the knob walks check)
             app.showValue("particles", std::to_string(ParticlesCount) + " of " + std::to_string(MaxParticles));
-            int inside = 0;
-            for (auto& container : ParticlesContainers) inside += inYard ? container->countInside(kYardBoxes) : 0;
-            if (inYard && app.knob("collide") != "none") app.showValue("inside a box", std::to_string(inside));
+            if (inYard && app.knob("collide") != "none") {
+                int inside = 0;
+                for (auto& container : ParticlesContainers) inside += container->countInside(kYardBoxes);
+                app.showValue("inside a box", std::to_string(inside));
+            }
         }
         if (ParticlesCount == 0) return true;
         if (sort != ogl::ParticleSort::None) {  // far to near, before the upload: this frame's order

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
-#include <sstream>
 
+#include "common/args.hpp"
 #include "run_command.hpp"
 
 // "--name default" for each knob of the lesson (its --list-knobs).
@@ -12,16 +12,10 @@ static const std::set<std::string>& knobDefaults(const std::string& buildDir, co
     static std::map<std::string, std::set<std::string>> cache;
     auto [it, fresh] = cache.try_emplace(lesson);
     if (!fresh) return it->second;
-    std::istringstream lines(runCommand(buildDir + "/" + lesson + "/" + lesson + " --list-knobs").output);
-    std::string line;
-    while (std::getline(lines, line)) {
-        std::istringstream fields(line);
-        std::string name, kind, def;
-        std::getline(fields, name, '\t');
-        std::getline(fields, kind, '\t');
-        std::getline(fields, def, '\t');
-        it->second.insert(kind == "flag" ? "--" + name + (def == "on" ? "" : " off") : "--" + name + " " + def);
-    }
+    for (const ogl::KnobListing& k :
+         ogl::parseKnobList(runCommand(buildDir + "/" + lesson + "/" + lesson + " --list-knobs").output))
+        it->second.insert(k.kind == "flag" ? "--" + k.name + (k.defaultValue == "on" ? "" : " off")
+                                           : "--" + k.name + " " + k.defaultValue);
     return it->second;
 }
 

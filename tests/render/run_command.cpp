@@ -3,12 +3,16 @@
 #include <cstdio>
 #include <sys/wait.h>
 
+std::string shellQuote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
 LessonRun runCommand(const std::string& command, int timeoutSeconds) {
     LessonRun run;
-    std::string quoted;  // the command as one single-quoted word for sh -c, its own quotes kept
-    for (char c : command) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
     std::string full = "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe timeout " + std::to_string(timeoutSeconds) +
-                       " sh -c '" + quoted + "' 2>&1";
+                       " sh -c " + shellQuote(command) + " 2>&1";
     FILE* pipe = popen(full.c_str(), "r");
     if (!pipe) return run;
     char buf[4096];

@@ -11,5 +11,7 @@ struct LessonRun {
     ogl::Image image;    // the screenshot, when one was written
 };
 
+// `s` as one word for the shell: single-quoted, its own single quotes kept.
+std::string shellQuote(const std::string& s);
 // Runs `command` through the shell with a time limit; exit code 124 means it timed out.
 LessonRun runCommand(const std::string& command, int timeoutSeconds = 120);

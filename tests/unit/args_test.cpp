@@ -160,6 +160,14 @@ TEST(Args, ListKnobsGivesEachKnobsKindDefaultAndValuesOneALine) {
               "color\tvec3\t1,1,1\t0..1\n"
               "pos\tvec3\t0,0,0\t\n"
               "file\ttext\ta.obj\ta.obj|b.obj\n");
+    // And read back: a line each, the empty values field kept.
+    std::vector<ogl::KnobListing> listed = ogl::parseKnobList(ogl::knobList(knobs) + "not a knob line\n");
+    ASSERT_EQ(listed.size(), knobs.size());
+    EXPECT_EQ(listed[2].name, "size");
+    EXPECT_EQ(listed[2].kind, "number");
+    EXPECT_EQ(listed[2].defaultValue, "8");
+    EXPECT_EQ(listed[2].values, "1..64 whole");
+    EXPECT_EQ(listed[5].values, "");
     ogl::ParseResult r = ogl::parseArgs({"--list-knobs"}, knobs, false);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_TRUE(r.options.listKnobs);

@@ -38,20 +38,12 @@ const std::map<std::string, std::string> kHistory = {
     {"tutorial18_particles", "the particles are simulated: each frame starts from the last"},
 };
 
-struct KnobDecl {
-    std::string name, kind, def, values;
-};
+using KnobDecl = ogl::KnobListing;
 
 struct Change {
     std::string name, value;
     int frame = 0;
 };
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
 
 std::vector<std::string> split(const std::string& s, char sep) {
     std::vector<std::string> parts;
@@ -68,7 +60,7 @@ std::string pickValue(const KnobDecl& k, std::mt19937& rng) {
     auto uniform = [&](double a, double b) { return a + (b - a) * double(rng() >> 8) / double(1 << 24); };
     if (k.kind == "flag" || k.kind == "choice" || k.kind == "text") {
         std::vector<std::string> options = split(k.values, '|');
-        if (k.kind == "text") options.push_back(k.def);
+        if (k.kind == "text") options.push_back(k.defaultValue);
         return options[pick(options.size())];
     }
     if (k.kind == "number") {
@@ -77,7 +69,7 @@ std::string pickValue(const KnobDecl& k, std::mt19937& rng) {
         double lo = 0, hi = 0, def = 0;
         ogl::parseNumber(k.values.substr(0, dots), lo);
         ogl::parseNumber(k.values.substr(dots + 2, k.values.find(' ') - dots - 2), hi);
-        ogl::parseNumber(k.def, def);
+        ogl::parseNumber(k.defaultValue, def);
         double v = 0;
         switch (pick(4)) {
             case 0: v = lo; break;
@@ -90,12 +82,12 @@ std::string pickValue(const KnobDecl& k, std::mt19937& rng) {
     }
     // vec3: within its range when it has one, else a point near its default.
     std::vector<double> def;
-    ogl::parseNumberList(k.def, def, 3);
+    ogl::parseNumberList(k.defaultValue, def, 3);
     double lo = 0, hi = 0;
     size_t dots = k.values.find("..");
     bool ranged = dots != std::string::npos && ogl::parseNumber(k.values.substr(0, dots), lo) &&
                   ogl::parseNumber(k.values.substr(dots + 2), hi);
-    if (pick(4) == 0) return k.def;
+    if (pick(4) == 0) return k.defaultValue;
     std::string v;
     for (int c = 0; c < 3; ++c) {
         double x = ranged ? uniform(lo, hi) : def[size_t(c)] + uniform(-2.0, 2.0);
@@ -108,15 +100,11 @@ std::string flagsFor(const std::vector<KnobDecl>& knobs, const std::map<std::str
     std::string flags;
     for (const KnobDecl& k : knobs) {
         const std::string& v = values.at(k.name);
-        if (v == k.def) continue;
+        if (v == k.defaultValue) continue;
         if (k.kind == "flag") flags += v == "on" ? " --" + k.name : "";
-        else flags += " --" + k.name + " " + quote(v);
+        else flags += " --" + k.name + " " + shellQuote(v);
     }
     return flags;
-}
-
-bool sameBits(const ogl::Image& a, const ogl::Image& b) {
-    return a.width > 0 && a.width == b.width && a.height == b.height && a.rgb == b.rgb;
 }
 
 // Whether the last frame of a lesson with history must show more than its clear colour: lesson
@@ -136,6 +124,13 @@ bool blank(const ogl::Image& img) {
     return true;
 }
 
+// The knob's value at `frame` of the walk.
+std::string valueAt(const std::vector<Change>& changes, const std::string& name, int frame, std::string value) {
+    for (const Change& c : changes)
+        if (c.name == name && c.frame <= frame) value = c.value;
+    return value;
+}
+
 // Lesson 18's read-outs with --stats: "value: frame N: particles: A of B" and "... inside a box: N".
 std::string checkParticleValues(const std::string& output, const std::vector<Change>& changes,
                                 const std::string& defaultMax) {
@@ -151,18 +146,13 @@ std::string checkParticleValues(const std::string& output, const std::vector<Cha
             ++lines;
             long long alive = -1, max = -1;
             std::sscanf(rest.c_str(), "%lld of %lld", &alive, &max);
-            std::string knobMax = defaultMax;
-            for (const Change& c : changes)
-                if (c.name == "max-particles" && c.frame <= frame) knobMax = c.value;
+            const std::string knobMax = valueAt(changes, "max-particles", frame, defaultMax);
             double limit = 0;
             ogl::parseNumber(knobMax, limit);
             if (alive < 0 || alive > max || double(max) > limit)
                 return "frame " + std::to_string(frame) + ": " + rest + " with --max-particles " + knobMax;
         } else if (std::string(label) == "inside a box") {
-            std::string collide = "none";
-            for (const Change& c : changes)
-                if (c.name == "collide" && c.frame <= frame) collide = c.value;
-            if (collide == "planes" && std::atoi(rest.c_str()) != 0)
+            if (valueAt(changes, "collide", frame, "none") == "planes" && std::atoi(rest.c_str()) != 0)
                 return "frame " + std::to_string(frame) + ": " + rest + " particles inside a box with --collide planes";
         }
     }
@@ -199,11 +189,7 @@ int main(int argc, char** argv) {
     if (lesson.empty()) return usage();
     const std::string exe = build + "/" + lesson + "/" + lesson;
     LessonRun listed = runCommand(exe + " --list-knobs");
-    std::vector<KnobDecl> knobs;
-    for (const std::string& line : split(listed.output, '\n')) {
-        std::vector<std::string> f = split(line, '\t');
-        if (f.size() == 4) knobs.push_back({f[0], f[1], f[2], f[3]});
-    }
+    std::vector<KnobDecl> knobs = ogl::parseKnobList(listed.output);
     if (listed.exitCode != 0 || knobs.empty()) {
         std::printf("knob_walk: %s --list-knobs gave no knobs (exit %d)\n%s", exe.c_str(), listed.exitCode,
                     listed.output.c_str());
@@ -222,7 +208,7 @@ int main(int argc, char** argv) {
         std::seed_seq seq{uint32_t(walkSeed), uint32_t(std::hash<std::string>()(lesson))};
         std::mt19937 rng(seq);
         std::map<std::string, std::string> values, defaults;
-        for (const KnobDecl& k : knobs) values[k.name] = defaults[k.name] = k.def;
+        for (const KnobDecl& k : knobs) values[k.name] = defaults[k.name] = k.defaultValue;
         std::vector<Change> changes;
         int frame = 0;
         std::string sets;
@@ -232,7 +218,7 @@ int main(int argc, char** argv) {
             std::string v = pickValue(k, rng);
             changes.push_back({k.name, v, frame});
             values[k.name] = v;
-            sets += " --set " + quote(k.name + "=" + v + "@" + std::to_string(frame));
+            sets += " --set " + shellQuote(k.name + "=" + v + "@" + std::to_string(frame));
         }
         const int frames = frame + 2;  // the last change shows for two frames
         const std::string common = exe + " --backend " + backend + " --size 256x192 --frames " + std::to_string(frames);
@@ -256,8 +242,7 @@ int main(int argc, char** argv) {
             LessonRun fresh = runCommand(freshCmd, 300);
             if (fresh.exitCode != 0) why = "the fresh run exited " + std::to_string(fresh.exitCode) + ":\n" + fresh.output;
             else if (!ogl::readPNG(freshPng, freshImage, error)) why = error;
-            else if (!sameBits(walkImage, freshImage)) {
-                ogl::ImageDiff d = ogl::compareImages(freshImage, walkImage, 0);
+            else if (ogl::ImageDiff d = ogl::compareImages(freshImage, walkImage, 0); d.failing > 0) {
                 why = "the last frame differs from a fresh run's with the final values in " + std::to_string(d.failing) +
                       " pixels (max " + std::to_string(d.maxChannelDiff) + "/255)";
             }
