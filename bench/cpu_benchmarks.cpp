@@ -20,8 +20,8 @@
 #include <glm/glm.hpp>
 
 #include "common/objloader.hpp"
-#include "common/particles.hpp"
-#include "common/resources.hpp"
+#include "tutorial18_particles/particles.hpp"
+#include "common/framework/resources.hpp"
 #include "common/tangentspace.hpp"
 #include "common/vboindexer.hpp"
 

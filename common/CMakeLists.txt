@@ -1,5 +1,8 @@
-# Every .cpp here is part of ogl_common (one concern per file, see STYLE.md).
-file(GLOB ogl_common_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Every .cpp here and in framework/ is part of ogl_common (one concern per file, see STYLE.md):
+# the top level holds the text's common/ (shader, texture and its decoders, objloader, vboindexer,
+# tangentspace, text2D, controls, quaternion_utils); framework/ holds the suite's own machinery.
+file(GLOB ogl_common_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/framework/*.cpp)
 add_library(ogl_common STATIC ${ogl_common_sources})
 target_include_directories(ogl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_include_directories(ogl_common SYSTEM PUBLIC ${STB_INCLUDE_DIR})

@@ -7,7 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app.hpp"
+#include "framework/app.hpp"
 
 namespace ogl {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <glm/glm.hpp>
 
-#include "args.hpp"
+#include "framework/args.hpp"
 
 void computeMatricesFromInputs();
 glm::mat4 getViewMatrix();

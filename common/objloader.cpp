@@ -10,7 +10,7 @@
 
 #include <sys/mman.h>
 
-#include "resources.hpp"
+#include "framework/resources.hpp"
 
 // Where the time went, profiled on the 66 MB file of bench/cpu_benchmarks: from_chars for
 // every number, the regrowth of every array (a copy, and fresh pages to fault in) and those

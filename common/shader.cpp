@@ -8,7 +8,7 @@
 #include <sstream>
 #include <vector>
 
-#include "resources.hpp"
+#include "framework/resources.hpp"
 
 namespace ogl {
 

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <optional>
 
-#include "app.hpp"
+#include "framework/app.hpp"
 #include "shader.hpp"
 #include "texture.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "app.hpp"
-#include "resources.hpp"
+#include "framework/app.hpp"
+#include "framework/resources.hpp"
 
 namespace {
 

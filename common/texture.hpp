@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
+#include "framework/args.hpp"
 
 namespace ogl {
 

@@ -7,7 +7,7 @@
 #include <glm/glm.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
+#include "common/framework/app.hpp"
 
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Playground");

@@ -4,13 +4,13 @@
 // A pixel fails when a channel differs by more than the tolerance (in 1/255); the comparison
 // fails when more than max-fail of the pixels (or more than N pixels) fail. --golden and
 // --golden-window are the render tests' comparisons, headless and in a window (their tolerances
-// and the measurements behind them: common/image.hpp). Prints PSNR and the failing pixels.
+// and the measurements behind them: common/framework/image.hpp). Prints PSNR and the failing pixels.
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "common/args.hpp"
-#include "common/image.hpp"
+#include "common/framework/args.hpp"
+#include "common/framework/image.hpp"
 
 static int usage() {
     std::fprintf(stderr,

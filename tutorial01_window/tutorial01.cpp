@@ -4,11 +4,11 @@
 #include <glm/glm.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
+#include "common/framework/app.hpp"
 
 int main(int argc, char** argv) {
     // glfwInit, the window hints (4x MSAA, OpenGL 3.3 core), opening the window and glewInit
-    // of the text happen here, for a window or headless alike (common/app.cpp).
+    // of the text happen here, for a window or headless alike (common/framework/app.cpp).
     ogl::App app(argc, argv, "Tutorial 01");
     if (!app.ok()) return app.exitCode();
 

@@ -4,7 +4,7 @@
 #include <glm/glm.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
+#include "common/framework/app.hpp"
 #include "common/shader.hpp"
 
 int main(int argc, char** argv) {

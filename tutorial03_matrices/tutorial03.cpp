@@ -5,7 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
+#include "common/framework/app.hpp"
 #include "common/shader.hpp"
 
 int main(int argc, char** argv) {

@@ -8,8 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
-#include "common/cube.hpp"
+#include "common/framework/app.hpp"
+#include "common/framework/cube.hpp"
 #include "common/shader.hpp"
 
 // A float in [0, 1) from the generator, the same on every standard library.
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     glm::mat4 View = glm::lookAt(glm::vec3(4, 3, -3), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
     glm::mat4 Model = glm::mat4(1.0f);
 
-    // Our vertices: 12 triangles, 12*3 vertices, in common/cube.hpp (lessons 5 and 6 reuse
+    // Our vertices: 12 triangles, 12*3 vertices, in common/framework/cube.hpp (lessons 5 and 6 reuse
     // them). The text's array is cut short and partly wrong; that one is complete.
     using ogl::cube::g_vertex_buffer_data;
 

@@ -8,8 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
-#include "common/cube.hpp"
+#include "common/framework/app.hpp"
+#include "common/framework/cube.hpp"
 #include "common/shader.hpp"
 #include "common/texture.hpp"
 
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     GLuint Texture = 0;  // loaded in the loop: --format can change while the lesson runs
     GLuint TextureID = glGetUniformLocation(programID, "myTextureSampler");
 
-    // The lesson-4 cube and two UV coordinates for each of its vertices (common/cube.hpp: the
+    // The lesson-4 cube and two UV coordinates for each of its vertices (common/framework/cube.hpp: the
     // whole uvtemplate on every face, upright seen from outside, as assetgen's cube.obj).
     using ogl::cube::g_vertex_buffer_data;
     using ogl::cube::g_uv_buffer_data;

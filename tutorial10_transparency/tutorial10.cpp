@@ -10,7 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
+#include "common/framework/app.hpp"
 #include "common/controls.hpp"
 #include "common/objloader.hpp"
 #include "common/shader.hpp"

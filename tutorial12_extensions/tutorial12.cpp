@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
+#include "common/framework/app.hpp"
 #include "common/controls.hpp"
 #include "common/objloader.hpp"
 #include "common/shader.hpp"

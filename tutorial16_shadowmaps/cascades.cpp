@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/gldebug.hpp"
+#include "common/framework/gldebug.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include "esm.hpp"
 
-#include "common/gldebug.hpp"
+#include "common/framework/gldebug.hpp"
 
 namespace {
 

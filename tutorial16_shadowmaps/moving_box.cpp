@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/cube.hpp"
+#include "common/framework/cube.hpp"
 
 void MovingBox::make() {
     // The cube's corners are at ±1: halved, so that the model matrix only moves and turns it (the

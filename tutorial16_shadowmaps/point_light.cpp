@@ -2,7 +2,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/gldebug.hpp"
+#include "common/framework/gldebug.hpp"
 
 std::string PointShadowMap::make(int faceSize) {
     destroy();

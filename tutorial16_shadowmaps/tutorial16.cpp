@@ -17,9 +17,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
+#include "common/framework/app.hpp"
 #include "common/controls.hpp"
-#include "common/gldebug.hpp"
+#include "common/framework/gldebug.hpp"
 #include "common/objloader.hpp"
 #include "common/shader.hpp"
 #include "common/texture.hpp"

@@ -15,7 +15,7 @@
 #include <glm/gtx/euler_angles.hpp>
 using namespace glm;
 
-#include "common/app.hpp"
+#include "common/framework/app.hpp"
 #include "common/objloader.hpp"
 #include "common/quaternion_utils.hpp"
 #include "common/shader.hpp"

@@ -1,6 +1,6 @@
 #include "soft_particles.hpp"
 
-#include "common/gldebug.hpp"
+#include "common/framework/gldebug.hpp"
 
 std::string SceneDepth::ensure(int w, int h) {
     if (framebuffer && w == width && h == height) return "";

@@ -1,10 +1,10 @@
 // Tutorial 18: billboards and particles. `--variant billboards`: lesson 4's cube with a health bar
 // above it, in the text's four ways (--billboard). `--variant particles` (the default): a fountain
-// of instanced, sorted, blended particles; the container is in common/particles. Going further:
+// of instanced, sorted, blended particles; the container is in tutorial18_particles/particles. Going further:
 // --scene yard stands the fountain on a floor beside two boxes, which --collide planes makes solid
 // and --soft on makes the particles fade into (soft_particles.cpp); --systems N fountains share one
 // container (sorted together) or have one each (sorted alone: --container separate); --sim gpu
-// moves the simulation to the GPU (common/particles_gpu).
+// moves the simulation to the GPU (tutorial18_particles/particles_gpu).
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -17,13 +17,13 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/app.hpp"
-#include "common/billboard.hpp"
+#include "common/framework/app.hpp"
+#include "billboard.hpp"
 #include "common/controls.hpp"
-#include "common/cube.hpp"
-#include "common/particles.hpp"
-#include "common/particles_gpu.hpp"
-#include "common/resources.hpp"
+#include "common/framework/cube.hpp"
+#include "particles.hpp"
+#include "particles_gpu.hpp"
+#include "common/framework/resources.hpp"
 #include "common/shader.hpp"
 #include "common/texture.hpp"
 #include "soft_particles.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "common/resources.hpp"
+#include "common/framework/resources.hpp"
 #include "common/shader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <map>
 
-#include "common/args.hpp"
+#include "common/framework/args.hpp"
 #include "run_command.hpp"
 
 // "--name default" for each knob of the lesson (its --list-knobs).

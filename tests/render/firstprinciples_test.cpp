@@ -163,7 +163,7 @@ TEST_P(PerBackend, SamePictureAsBmpTgaAndDdsRendersTheSame) {
 }
 
 TEST_P(PerBackend, CubeObjMatchesTheHardCodedCube) {
-    // Lesson 7 draws assetgen's cube.obj, lesson 6 the arrays of common/cube.hpp, with the same
+    // Lesson 7 draws assetgen's cube.obj, lesson 6 the arrays of common/framework/cube.hpp, with the same
     // texture and camera: the same picture, up to the interpolation of the other diagonal.
     const std::string camera = "--camera 3,2,4,-143.13,-21.8";
     LessonRun hardCoded = renderLesson("tutorial06_keyboard_and_mouse", GetParam(), camera);

@@ -7,7 +7,7 @@
 
 #include <stb_image_write.h>
 
-#include "common/image.hpp"
+#include "common/framework/image.hpp"
 #include "lesson_runner.hpp"
 
 // --format tga must load uvtemplate.tga: with a plain red one in --assets, the cube is red; the

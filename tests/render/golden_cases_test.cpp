@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cases.hpp"
-#include "common/image.hpp"
+#include "common/framework/image.hpp"
 #include "lesson_runner.hpp"
 
 void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }

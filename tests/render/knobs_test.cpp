@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "common/image.hpp"
+#include "common/framework/image.hpp"
 #include "lesson_runner.hpp"
 
 namespace {

@@ -1,6 +1,6 @@
 // nearer_than_base: a window's picture of a render case must be nearer its own golden than its
 // base's golden (cases.hpp), pixel for pixel at the golden tolerance. The window's budget
-// (common/image.hpp) lets through more than some flags change (early-bail: 79 pixels), so this is
+// (common/framework/image.hpp) lets through more than some flags change (early-bail: 79 pixels), so this is
 // what fails a window run that ignored such a flag. Measured: every window picture is within
 // 3/255 of its golden in all but at most 66 pixels, and farther from its base's by 79 or more.
 //   usage: nearer_than_base SOURCE_DIR BUILD_DIR NAME ACTUAL.png
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cases.hpp"
-#include "common/image.hpp"
+#include "common/framework/image.hpp"
 
 int main(int argc, char** argv) {
     if (argc != 5) {

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "common/image.hpp"
+#include "common/framework/image.hpp"
 #include "lesson_runner.hpp"
 
 namespace {

@@ -20,5 +20,5 @@ grep -q '^renderer: llvmpipe' "$log" || fail "did not render on llvmpipe"
 ! grep -q 'GL error in' "$log" || fail "GL errors"
 [ -s "$png" ] || fail "no screenshot written"
 [ -f "$golden/$name.png" ] || fail "no golden $golden/$name.png (scripts/render-goldens.sh makes it)"
-# The golden comparison: tolerance and budget measured, in common/image.hpp (kGolden*).
+# The golden comparison: tolerance and budget measured, in common/framework/image.hpp (kGolden*).
 "$build/tools/imgdiff" "$golden/$name.png" "$png" --golden --diff "$out/$name.$backend.diff.png"

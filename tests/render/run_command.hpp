@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "common/image.hpp"
+#include "common/framework/image.hpp"
 
 struct LessonRun {
     int exitCode = -1;

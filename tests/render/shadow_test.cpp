@@ -21,7 +21,7 @@
 #include <glm/glm.hpp>
 
 #include "common/controls.hpp"
-#include "common/shadowbias.hpp"
+#include "tutorial16_shadowmaps/shadowbias.hpp"
 #include "lesson_runner.hpp"
 #include "tools/assetgen/room_thickwalls.hpp"
 

@@ -12,10 +12,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "common/billboard.hpp"
+#include "tutorial18_particles/billboard.hpp"
 #include "common/controls.hpp"
-#include "common/particles.hpp"
-#include "common/shadowbias.hpp"
+#include "tutorial18_particles/particles.hpp"
+#include "tutorial16_shadowmaps/shadowbias.hpp"
 #include "common/quaternion_utils.hpp"
 #include "common/tangentspace.hpp"
 #include "common/vboindexer.hpp"

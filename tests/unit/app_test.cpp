@@ -3,8 +3,8 @@
 #include <GL/glew.h>
 #include <gtest/gtest.h>
 
-#include "common/app.hpp"
-#include "common/gldebug.hpp"
+#include "common/framework/app.hpp"
+#include "common/framework/gldebug.hpp"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "common/args.hpp"
+#include "common/framework/args.hpp"
 
 using ogl::Knob;
 using ogl::parseArgs;

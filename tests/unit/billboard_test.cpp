@@ -1,4 +1,4 @@
-// Lesson 18's billboard maths (common/billboard): the screen position of solutions 1 and 3, with
+// Lesson 18's billboard maths (tutorial18_particles/billboard): the screen position of solutions 1 and 3, with
 // the w <= 0 test for points behind the camera, and the vertical billboard's right vector.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/billboard.hpp"
+#include "tutorial18_particles/billboard.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "common/args.hpp"
+#include "common/framework/args.hpp"
 #include "common/controls.hpp"
 
 namespace {

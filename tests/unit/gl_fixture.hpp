@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "common/context.hpp"
+#include "common/framework/context.hpp"
 
 class GLTest : public ::testing::Test {
 protected:

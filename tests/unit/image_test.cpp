@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "common/image.hpp"
+#include "common/framework/image.hpp"
 
 namespace {
 ogl::Image solid(int w, int h, uint8_t r, uint8_t g, uint8_t b) {

@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "common/objloader.hpp"
-#include "common/resources.hpp"
+#include "common/framework/resources.hpp"
 
 namespace {
 

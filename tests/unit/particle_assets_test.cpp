@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "common/particles.hpp"
+#include "tutorial18_particles/particles.hpp"
 #include "common/texture.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// --sim gpu (common/particles_gpu.hpp) against the CPU's ParticleSystem: the same seed spawns the
+// --sim gpu (tutorial18_particles/particles_gpu.hpp) against the CPU's ParticleSystem: the same seed spawns the
 // same particles in both, in the same frames, and the shader steps them as the CPU does, so after
 // hundreds of frames (past the 5 s life, the ring wrapped round) the same particles are alive, in
 // the same order, at the same places within float rounding.
@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "common/particles.hpp"
-#include "common/particles_gpu.hpp"
-#include "common/resources.hpp"
+#include "tutorial18_particles/particles.hpp"
+#include "tutorial18_particles/particles_gpu.hpp"
+#include "common/framework/resources.hpp"
 #include "gl_fixture.hpp"
 
 namespace {

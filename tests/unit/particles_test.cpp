@@ -1,4 +1,4 @@
-// Lesson 18's particle container (common/particles): the paths against a closed form, the life and
+// Lesson 18's particle container (tutorial18_particles/particles): the paths against a closed form, the life and
 // death bookkeeping, huge time steps, a full container, the sorts, and the text's own algorithm
 // (ogl::baseline) with its bugs named.
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "common/particles.hpp"
+#include "tutorial18_particles/particles.hpp"
 
 namespace {
 

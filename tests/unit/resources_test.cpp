@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/resources.hpp"
+#include "common/framework/resources.hpp"
 
 namespace fs = std::filesystem;
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/resources.hpp"
+#include "common/framework/resources.hpp"
 #include "common/shader.hpp"
 #include "gl_fixture.hpp"
 

@@ -1,4 +1,4 @@
-// common/shadowbias.hpp: lesson 16's slope-scaled bias on its hard cases (DESIGN §8): grazing
+// tutorial16_shadowmaps/shadowbias.hpp: lesson 16's slope-scaled bias on its hard cases (DESIGN §8): grazing
 // light, where the text's tan(acos(0)) is infinite, and inputs outside [0, 1] or NaN.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "common/shadowbias.hpp"
+#include "tutorial16_shadowmaps/shadowbias.hpp"
 
 using ogl::slopeScaledBias;
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "common/app.hpp"
-#include "common/resources.hpp"
+#include "common/framework/app.hpp"
+#include "common/framework/resources.hpp"
 #include "common/text2D.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "common/resources.hpp"
+#include "common/framework/resources.hpp"
 #include "common/text2D.hpp"
 #include "common/texture.hpp"
 #include "gl_fixture.hpp"

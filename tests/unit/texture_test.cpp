@@ -16,7 +16,7 @@
 #include <functional>
 
 #include "common/dds_format.hpp"
-#include "common/resources.hpp"
+#include "common/framework/resources.hpp"
 #include "common/texture.hpp"
 #include "gl_fixture.hpp"
 

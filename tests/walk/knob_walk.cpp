@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "common/args.hpp"
-#include "common/image.hpp"
+#include "common/framework/args.hpp"
+#include "common/framework/image.hpp"
 #include "tests/render/run_command.hpp"
 
 namespace {

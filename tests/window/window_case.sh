@@ -35,7 +35,7 @@ if [[ " $* " =~ " --msaa "[1-9] ]]; then
   "$build/tools/imgdiff" "$golden/$name.png" "$png" --tolerance 64 --max-pixels 0
   "$build/tools/imgdiff" "$golden/$name.png" "$png" --tolerance 8 --max-pixels 900 --diff "$out/$name.window.diff.png"
 else
-  # The window's comparison: its tolerance and budget measured, in common/image.hpp.
+  # The window's comparison: its tolerance and budget measured, in common/framework/image.hpp.
   "$build/tools/imgdiff" "$golden/$name.png" "$png" --golden-window --diff "$out/$name.window.diff.png"
 fi
 # And nearer its own golden than its base's: a window that ignored a flag whose effect is within

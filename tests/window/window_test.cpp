@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "common/controls.hpp"
-#include "common/image.hpp"
+#include "common/framework/image.hpp"
 #include "tests/render/lesson_runner.hpp"
 #include "xsession.hpp"
 
@@ -42,7 +42,7 @@ ogl::Image load(const std::string& path) {
     return image;
 }
 
-// The window's golden rule (common/image.hpp: kGoldenWindow*, measured).
+// The window's golden rule (common/framework/image.hpp: kGoldenWindow*, measured).
 ::testing::AssertionResult sameWithinGoldenTolerance(const ogl::Image& a, const ogl::Image& b) {
     ogl::ImageDiff d = ogl::compareImages(a, b, ogl::kGoldenWindowTolerance);
     if (!d.sameSize)

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "bake.hpp"
-#include "common/args.hpp"
-#include "common/image.hpp"
+#include "common/framework/args.hpp"
+#include "common/framework/image.hpp"
 #include "tools/assetgen/writers.hpp"
 
 namespace {

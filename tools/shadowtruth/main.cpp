@@ -6,8 +6,8 @@
 #include <vector>
 #include <string>
 
-#include "common/args.hpp"
-#include "common/image.hpp"
+#include "common/framework/args.hpp"
+#include "common/framework/image.hpp"
 #include "common/objloader.hpp"
 #include "truth.hpp"
 

@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "common/image.hpp"
+#include "common/framework/image.hpp"
 
 namespace shadowtruth {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "shader.hpp"
+#include "common/shader.hpp"
 
 namespace ogl {
 
