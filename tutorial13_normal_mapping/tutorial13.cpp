@@ -17,6 +17,7 @@ using namespace glm;
 #include "common/tangentspace.hpp"
 #include "common/texture.hpp"
 #include "common/vboindexer.hpp"
+#include "debug_lines.hpp"
 
 int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 13 - Normal Mapping",
@@ -108,13 +109,9 @@ int main(int argc, char** argv) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elementbuffer);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indexBytes.size(), indexBytes.data(), GL_STATIC_DRAW);
 
-    // Debugging with lines. The text switches to a compatibility profile for glBegin(GL_LINES);
-    // a core context has no immediate mode, so the lines go into a VBO with a tiny shader,
-    // both made when --show first asks for lines.
-    GLuint lineProgramID = 0, linebuffer = 0;
-    GLuint LineMatrixID = 0, LineColorID = 0;
-    std::vector<glm::vec3> lines;
-    glm::vec3 lineColor(0, 0, 1);  // normals in blue, as the text's glColor3f(0,0,1)
+    // Debugging with lines (--show): the text's glBegin(GL_LINES) needs a compatibility profile,
+    // so the lines go into a VBO instead (debug_lines.cpp), made when --show first asks for them.
+    DebugLines debugLines;
 
     while (app.frame()) {
         if (app.changed("texture-filter") &&
@@ -124,30 +121,18 @@ int main(int argc, char** argv) {
         const std::string show = app.knob("show");
         const bool showLines = show != "lighting";
         if (app.changed("show") && showLines) {
-            if (!lineProgramID) {
-                lineProgramID = LoadShaders("LineDebug.vertexshader", "LineDebug.fragmentshader");
-                if (!lineProgramID) {
-                    app.fail("cannot build the line shader program");
-                    break;
-                }
-                LineMatrixID = glGetUniformLocation(lineProgramID, "MVP");
-                LineColorID = glGetUniformLocation(lineProgramID, "LineColor");
-                glGenBuffers(1, &linebuffer);
-            }
             // One line per indexed vertex (the text draws one per index, repeating shared vertices).
             const std::vector<glm::vec3>& along = show == "tangent"     ? indexed_tangents
                                                   : show == "bitangent" ? indexed_bitangents
                                                                         : indexed_normals;
-            lineColor = show == "tangent" ? glm::vec3(1, 0, 0) : show == "bitangent" ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
-            lines.clear();
-            for (size_t i = 0; i < indexed_vertices.size(); ++i) {
-                glm::vec3 p = indexed_vertices[i];
-                lines.push_back(p);
-                p += glm::normalize(along[i]) * 0.1f;  // summed vectors are not unit: normalise first
-                lines.push_back(p);
+            // normals in blue, as the text's glColor3f(0,0,1); tangents red, bitangents green
+            glm::vec3 lineColor = show == "tangent"     ? glm::vec3(1, 0, 0)
+                                  : show == "bitangent" ? glm::vec3(0, 1, 0)
+                                                        : glm::vec3(0, 0, 1);
+            if (!debugLines.set(indexed_vertices, along, lineColor)) {
+                app.fail("cannot build the line shader program");
+                break;
             }
-            glBindBuffer(GL_ARRAY_BUFFER, linebuffer);
-            glBufferData(GL_ARRAY_BUFFER, lines.size() * sizeof(glm::vec3), &lines[0], GL_STATIC_DRAW);
         }
         glm::vec3 lightPos = app.knobVec3("light-pos");
         float lightPower = float(app.knobNumber("light-power"));
@@ -220,14 +205,7 @@ int main(int argc, char** argv) {
         }
         if (showLines) {
             auto pass = app.pass("debug");
-            glUseProgram(lineProgramID);
-            glUniformMatrix4fv(LineMatrixID, 1, GL_FALSE, &MVP[0][0]);
-            glUniform3f(LineColorID, lineColor.x, lineColor.y, lineColor.z);
-            glEnableVertexAttribArray(0);
-            glBindBuffer(GL_ARRAY_BUFFER, linebuffer);
-            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-            glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
-            glDisableVertexAttribArray(0);
+            debugLines.draw(MVP);
         }
     }
 
@@ -237,9 +215,8 @@ int main(int argc, char** argv) {
     glDeleteBuffers(1, &tangentbuffer);
     glDeleteBuffers(1, &bitangentbuffer);
     glDeleteBuffers(1, &elementbuffer);
-    glDeleteBuffers(1, &linebuffer);
     glDeleteProgram(programID);
-    glDeleteProgram(lineProgramID);
+    debugLines.destroy();
     glDeleteTextures(1, &DiffuseTexture);
     glDeleteTextures(1, &NormalTexture);
     glDeleteTextures(1, &SpecularTexture);

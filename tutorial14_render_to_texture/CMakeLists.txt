@@ -1,2 +1,2 @@
-ogl_add_lesson(tutorial14_render_to_texture tutorial14.cpp)
+ogl_add_lesson(tutorial14_render_to_texture tutorial14.cpp multisample.cpp)
 ogl_lesson_assets(tutorial14_render_to_texture suzanne.obj uvmap.DDS)

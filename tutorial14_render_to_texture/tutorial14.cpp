@@ -17,6 +17,7 @@ using namespace glm;
 #include "common/shader.hpp"
 #include "common/texture.hpp"
 #include "common/vboindexer.hpp"
+#include "multisample.hpp"
 
 // An empty texture of the framebuffer's size. "Poor filtering. Needed !": a render target has
 // no mipmaps, so the minification filter must not ask for them.
@@ -39,7 +40,7 @@ struct RenderTargets {
     int width = 0, height = 0;
     GLuint FramebufferName = 0;  // the framebuffer, which regroups 0, 1, or more textures, and 0 or 1 depth buffer
     GLuint renderedTexture = 0, normalTexture = 0, depthTexture = 0, depthrenderbuffer = 0;
-    GLuint msaaFramebuffer = 0, msaaRenderbuffers[2] = {0, 0};
+    MultisampledFramebuffer msaa;  // --variant msaa only (multisample.cpp)
 };
 
 // Makes the targets at width x height; returns what is wrong when a framebuffer is incomplete.
@@ -75,29 +76,14 @@ static std::string makeTargets(RenderTargets& t, int width, int height) {
     if (status != GL_FRAMEBUFFER_COMPLETE)
         return std::string("the render-to-texture framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status);
 
-    // --variant msaa: Suzanne goes into a multisampled framebuffer, which no shader can
-    // sample directly; glBlitFramebuffer resolves it into renderedTexture.
-    if (t.variant == "msaa") {
-        glGenFramebuffers(1, &t.msaaFramebuffer);
-        glBindFramebuffer(GL_FRAMEBUFFER, t.msaaFramebuffer);
-        glGenRenderbuffers(2, t.msaaRenderbuffers);
-        glBindRenderbuffer(GL_RENDERBUFFER, t.msaaRenderbuffers[0]);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, t.samples, GL_RGB8, width, height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaaRenderbuffers[0]);
-        glBindRenderbuffer(GL_RENDERBUFFER, t.msaaRenderbuffers[1]);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, t.samples, GL_DEPTH_COMPONENT24, width, height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.msaaRenderbuffers[1]);
-        status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-        if (status != GL_FRAMEBUFFER_COMPLETE)
-            return std::string("the multisampled framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status);
-    }
+    // --variant msaa: Suzanne is drawn multisampled, then resolved into renderedTexture.
+    if (t.variant == "msaa") return t.msaa.make(t.samples, width, height);
     return "";
 }
 
 static void deleteTargets(RenderTargets& t) {
     glDeleteFramebuffers(1, &t.FramebufferName);
-    glDeleteFramebuffers(1, &t.msaaFramebuffer);
-    glDeleteRenderbuffers(2, t.msaaRenderbuffers);
+    t.msaa.destroy();
     glDeleteRenderbuffers(1, &t.depthrenderbuffer);
     glDeleteTextures(1, &t.renderedTexture);
     glDeleteTextures(1, &t.normalTexture);
@@ -219,7 +205,7 @@ int main(int argc, char** argv) {
             }
         }
         const int width = targets.width, height = targets.height;
-        GLuint FramebufferName = targets.FramebufferName, msaaFramebuffer = targets.msaaFramebuffer;
+        GLuint FramebufferName = targets.FramebufferName, msaaFramebuffer = targets.msaa.msaaFramebuffer;
         {
             auto pass = app.pass("scene");
             // Render to our framebuffer (the multisampled one for --variant msaa).
@@ -257,11 +243,7 @@ int main(int argc, char** argv) {
             glDisableVertexAttribArray(1);
             glDisableVertexAttribArray(2);
 
-            if (msaaFramebuffer) {  // resolve the samples into renderedTexture
-                glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer);
-                glBindFramebuffer(GL_DRAW_FRAMEBUFFER, FramebufferName);
-                glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-            }
+            if (msaaFramebuffer) targets.msaa.resolveInto(FramebufferName, width, height);
         }
         {
             auto pass = app.pass("post");
