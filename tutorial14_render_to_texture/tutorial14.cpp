@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 using namespace glm;
 
 #include "common/framework/app.hpp"
@@ -100,7 +101,17 @@ int main(int argc, char** argv) {
                   ogl::Knob::choice("variant", "color",
                                     "colour texture + wobble, depth texture, multisampled framebuffer, two targets",
                                     {"color", "depth", "msaa", "mrt"}),
-                  ogl::Knob::integer("samples", 4, "samples of --variant msaa", 2, 16), ogl::textureFilterKnob()});
+                  ogl::Knob::integer("samples", 4, "samples of --variant msaa", 2, 16), ogl::textureFilterKnob(),
+                  ogl::Knob::choice("half-viewport", "none",
+                                    "the exercise: glViewport(0,0,width/2,height) for the framebuffer, the screen or both",
+                                    {"none", "framebuffer", "screen", "both"}),
+                  ogl::Knob::choice("post-uv", "wobble",
+                                    "the exercise: other UVs in the last shader (color, msaa): the text's wobble, "
+                                    "plain, mirrored, tiled 2x2",
+                                    {"wobble", "plain", "mirror", "tile"}),
+                  ogl::Knob::choice("quad-transform", "none",
+                                    "the exercise: the quad through a real matrix: none, a hard-coded one, the camera's MVP",
+                                    {"none", "fixed", "camera"})});
     if (!app.ok()) return app.exitCode();
 
     glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
@@ -155,7 +166,7 @@ int main(int argc, char** argv) {
     // in the loop, on the first frame and again when the window is resized or the knobs change
     // (makeTargets, above main). So is the quad's shader, which --variant picks.
     RenderTargets targets;
-    GLuint quad_programID = 0, texID = 0, normalTexID = 0, timeID = 0;
+    GLuint quad_programID = 0, texID = 0, normalTexID = 0, timeID = 0, uvModeID = 0, quadMatrixID = 0;
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
 
@@ -185,6 +196,8 @@ int main(int argc, char** argv) {
             texID = glGetUniformLocation(quad_programID, variant == "depth" ? "depthTexture" : "renderedTexture");
             normalTexID = glGetUniformLocation(quad_programID, "normalTexture");
             timeID = glGetUniformLocation(quad_programID, "time");
+            uvModeID = glGetUniformLocation(quad_programID, "uvMode");
+            quadMatrixID = glGetUniformLocation(quad_programID, "quadMatrix");
         }
         if (app.sizeChanged() || app.changed({"variant", "samples"})) {
             targets.variant = variant;
@@ -206,19 +219,31 @@ int main(int argc, char** argv) {
         }
         const int width = targets.width, height = targets.height;
         GLuint FramebufferName = targets.FramebufferName, msaaFramebuffer = targets.msaa.msaaFramebuffer;
+        computeMatricesFromInputs();
+        glm::mat4 ProjectionMatrix = getProjectionMatrix();
+        glm::mat4 ViewMatrix = getViewMatrix();
+        glm::mat4 ModelMatrix = glm::mat4(1.0);
+        glm::mat4 MVP = ProjectionMatrix * ViewMatrix * ModelMatrix;
+        // The exercises: half viewports, the last shader's UVs, the quad through a matrix.
+        const std::string halfViewport = app.knob("half-viewport"), postUV = app.knob("post-uv");
+        const bool halfFramebuffer = halfViewport == "framebuffer" || halfViewport == "both";
+        const bool halfScreen = halfViewport == "screen" || halfViewport == "both";
+        const int uvMode = postUV == "plain" ? 1 : postUV == "mirror" ? 2 : postUV == "tile" ? 3 : 0;
+        glm::mat4 QuadMatrix(1.0f);  // the quad's corners are already in clip space
+        if (app.knob("quad-transform") == "fixed")  // hard-coded: half size, turned 30 degrees, moved up-right
+            QuadMatrix = glm::translate(glm::mat4(1.0f), glm::vec3(0.2f, 0.1f, 0.0f)) *
+                         glm::rotate(glm::mat4(1.0f), glm::radians(30.0f), glm::vec3(0, 0, 1)) *
+                         glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+        else if (app.knob("quad-transform") == "camera")  // a square 2 units wide at z=0, seen by the camera
+            QuadMatrix = MVP;
         {
             auto pass = app.pass("scene");
             // Render to our framebuffer (the multisampled one for --variant msaa).
             glBindFramebuffer(GL_FRAMEBUFFER, msaaFramebuffer ? msaaFramebuffer : FramebufferName);
-            glViewport(0, 0, width, height);  // Render on the whole framebuffer
+            glViewport(0, 0, halfFramebuffer ? width / 2 : width, height);  // Render on the whole framebuffer
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             glUseProgram(programID);
 
-            computeMatricesFromInputs();
-            glm::mat4 ProjectionMatrix = getProjectionMatrix();
-            glm::mat4 ViewMatrix = getViewMatrix();
-            glm::mat4 ModelMatrix = glm::mat4(1.0);
-            glm::mat4 MVP = ProjectionMatrix * ViewMatrix * ModelMatrix;
             glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
             glUniformMatrix4fv(ModelMatrixID, 1, GL_FALSE, &ModelMatrix[0][0]);
             glUniformMatrix4fv(ViewMatrixID, 1, GL_FALSE, &ViewMatrix[0][0]);
@@ -249,9 +274,10 @@ int main(int argc, char** argv) {
             auto pass = app.pass("post");
             // Render to the screen: where the text binds framebuffer 0.
             glBindFramebuffer(GL_FRAMEBUFFER, app.screenFramebuffer());
-            glViewport(0, 0, app.width(), app.height());
+            glViewport(0, 0, halfScreen ? app.width() / 2 : app.width(), app.height());
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             glUseProgram(quad_programID);
+            glUniformMatrix4fv(quadMatrixID, 1, GL_FALSE, &QuadMatrix[0][0]);
 
             // Bind our texture in Texture Unit 0 (and the normals in unit 1 for mrt).
             glActiveTexture(GL_TEXTURE0);
@@ -269,6 +295,7 @@ int main(int argc, char** argv) {
                 glUniform1f(glGetUniformLocation(quad_programID, "showFar"), 6.5f);
             }
             glUniform1f(timeID, float(app.time() * 10.0));
+            glUniform1i(uvModeID, uvMode);  // WobblyTexture only: the others have no uvMode
 
             glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
             glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);

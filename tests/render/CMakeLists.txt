@@ -2,6 +2,8 @@
 set(golden_dir ${CMAKE_SOURCE_DIR}/tests/golden)
 set(out_dir ${CMAKE_BINARY_DIR}/tests/render/out)
 file(STRINGS cases.txt case_lines ENCODING UTF-8)  # UTF-8: a case may print "àéç"
+# A new line in cases.txt makes its tests at the next build, without a re-configure by hand.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cases.txt)
 foreach(line ${case_lines})
   if(line MATCHES "^#" OR line STREQUAL "")
     continue()

@@ -276,6 +276,102 @@ TEST_P(PerBackend, RenderTargetsHoldTheScene) {
     EXPECT_EQ(colourMismatch, 0);
 }
 
+// Lesson 14's exercises. With --post-uv plain the quad shows the colour target texel for pixel,
+// and the colour target is lesson 9's picture; each exercise then moves or cuts that picture in
+// a way that follows from its formula.
+namespace {
+
+// Pixels of `img` that differ from `expected(x, y)` (candidates: any one within 1 per channel).
+int mismatches(const ogl::Image& img, const std::function<std::vector<const uint8_t*>(int, int)>& expected) {
+    int bad = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            bool ok = false;
+            for (const uint8_t* want : expected(x, y)) {
+                const uint8_t* got = img.at(x, y);
+                bool near = true;
+                for (int c = 0; c < 3; ++c) near = near && std::abs(int(got[c]) - int(want[c])) <= 1;
+                ok = ok || near;
+            }
+            bad += !ok;
+        }
+    return bad;
+}
+
+// Pixels that are not the clear colour, inside and outside the pixel rectangle [x0, x1) x [y0, y1).
+std::pair<int, int> coveredInsideOutside(const ogl::Image& img, int x0, int y0, int x1, int y1) {
+    int inside = 0, outside = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (!isColor(img.at(x, y), kClear)) (x >= x0 && x < x1 && y >= y0 && y < y1 ? inside : outside)++;
+    return {inside, outside};
+}
+
+}  // namespace
+
+TEST_P(PerBackend, RenderToTextureExercisesMoveThePictureAsTheirFormulasSay) {
+    LessonRun direct = renderLesson("tutorial09_vbo_indexing", GetParam());
+    LessonRun plain = renderLesson("tutorial14_render_to_texture", GetParam(), "--post-uv plain");
+    LessonRun mirror = renderLesson("tutorial14_render_to_texture", GetParam(), "--post-uv mirror");
+    LessonRun tile = renderLesson("tutorial14_render_to_texture", GetParam(), "--post-uv tile");
+    for (const LessonRun* run : {&direct, &plain, &mirror, &tile}) ASSERT_EQ(run->exitCode, 0) << run->output;
+    // plain: UV = the pixel's own texel, so the picture is lesson 9's.
+    EXPECT_EQ(mismatches(plain.image, [&](int x, int y) { return std::vector<const uint8_t*>{direct.image.at(x, y)}; }), 0);
+    // mirror: u -> 1-u, texel W-1-x of the same row.
+    EXPECT_EQ(mismatches(mirror.image, [&](int x, int y) { return std::vector<const uint8_t*>{plain.image.at(W - 1 - x, y)}; }), 0);
+    // tile: fract(2u) lands on texel 2x+1 (or 2x, by rounding) of the picture, modulo its size;
+    // rows count from the bottom in UV space.
+    EXPECT_EQ(mismatches(tile.image,
+                         [&](int x, int y) {
+                             int up = H - 1 - y;
+                             std::vector<const uint8_t*> c;
+                             for (int tx : {(2 * x) % W, (2 * x + 1) % W})
+                                 for (int ty : {(2 * up) % H, (2 * up + 1) % H}) c.push_back(plain.image.at(tx, H - 1 - ty));
+                             return c;
+                         }),
+              0);
+    // A flip that the formulas would miss: mirror differs from plain (the light is off to the side).
+    EXPECT_GT(mismatches(mirror.image, [&](int x, int y) { return std::vector<const uint8_t*>{plain.image.at(x, y)}; }), 1000);
+}
+
+TEST_P(PerBackend, HalfViewportsAndQuadTransformsDrawOnlyWhereTheyShould) {
+    auto run = [&](const std::string& flags) {
+        LessonRun r = renderLesson("tutorial14_render_to_texture", GetParam(), "--post-uv plain " + flags);
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        return r;
+    };
+    // The whole picture: the head covers the middle, across x = W/2.
+    auto whole = coveredInsideOutside(run("").image, 0, 0, W / 2, H);
+    EXPECT_GT(whole.second, 1000);
+    // Half the framebuffer's viewport, or half the screen's: the head squeezed into the left half.
+    for (const char* half : {"framebuffer", "screen"}) {
+        auto covered = coveredInsideOutside(run(std::string("--half-viewport ") + half).image, 0, 0, W / 2, H);
+        EXPECT_GT(covered.first, 1000) << half;
+        EXPECT_EQ(covered.second, 0) << half;
+    }
+    // Both: squeezed twice, into the left quarter.
+    auto both = coveredInsideOutside(run("--half-viewport both").image, 0, 0, W / 4, H);
+    EXPECT_GT(both.first, 500);
+    EXPECT_EQ(both.second, 0);
+    // The quad under the camera's MVP: a 2x2 square at z=0 seen from (0,0,5), and the picture
+    // only inside the square's projection.
+    glm::mat4 vp = glm::perspective(glm::radians(45.0f), float(W) / H, 0.1f, 100.0f) *
+                   glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 4), glm::vec3(0, 1, 0));
+    glm::vec2 lo = toPixel(vp, {-1, 1, 0}), hi = toPixel(vp, {1, -1, 0});
+    auto camera = coveredInsideOutside(run("--quad-transform camera").image, int(lo.x) - 1, int(lo.y) - 1,
+                                       int(hi.x) + 2, int(hi.y) + 2);
+    EXPECT_GT(camera.first, 500);
+    EXPECT_EQ(camera.second, 0);
+    // The hard-coded matrix: half size, so the picture stays within 0.5 * sqrt(2) of (0.2, 0.1)
+    // in clip space, whatever the turn.
+    float r = 0.5f * std::sqrt(2.0f);
+    glm::vec2 c((0.2f + 1) * 0.5f * W, (1 - 0.1f) * 0.5f * H);
+    auto fixed = coveredInsideOutside(run("--quad-transform fixed").image, int(c.x - r * 0.5f * W) - 1,
+                                      int(c.y - r * 0.5f * H) - 1, int(c.x + r * 0.5f * W) + 2, int(c.y + r * 0.5f * H) + 2);
+    EXPECT_GT(fixed.first, 500);
+    EXPECT_EQ(fixed.second, 0);
+}
+
 // Lesson 13 from first principles, with normal maps of one constant tangent-space normal put in
 // through --assets. A flat map must shade like lesson 8's per-fragment Phong on the same mesh; a
 // map leaning towards +u (+v) must move the lit spot towards -u (-v). Breaking the decode, T or B
