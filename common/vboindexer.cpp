@@ -172,18 +172,24 @@ void indexVBO_TBN(const std::vector<glm::vec3>& in_vertices, const std::vector<g
                   const std::vector<glm::vec3>& in_bitangents, std::vector<unsigned int>& out_indices,
                   std::vector<glm::vec3>& out_vertices, std::vector<glm::vec2>& out_uvs,
                   std::vector<glm::vec3>& out_normals, std::vector<glm::vec3>& out_tangents,
-                  std::vector<glm::vec3>& out_bitangents) {
+                  std::vector<glm::vec3>& out_bitangents, ogl::TBNAccumulate accumulate) {
     out_tangents.clear();
     out_bitangents.clear();
+    // Summed, as the text does (the shader normalises), or each normalised first (its exercise).
+    auto weighed = [accumulate](glm::vec3 v) {
+        if (accumulate == ogl::TBNAccumulate::Sum) return v;
+        float length = glm::length(v);
+        return length > 0 && std::isfinite(length) ? v / length : v;
+    };
     indexCorners(
         in_vertices, in_uvs, in_normals, out_indices, out_vertices, out_uvs, out_normals,
         [&](size_t i) {
-            out_tangents.push_back(at(in_tangents, i));
-            out_bitangents.push_back(at(in_bitangents, i));
+            out_tangents.push_back(weighed(at(in_tangents, i)));
+            out_bitangents.push_back(weighed(at(in_bitangents, i)));
         },
         [&](size_t i, unsigned int index) {
-            out_tangents[index] += at(in_tangents, i);  // summed, as the text does; the shader normalises
-            out_bitangents[index] += at(in_bitangents, i);
+            out_tangents[index] += weighed(at(in_tangents, i));
+            out_bitangents[index] += weighed(at(in_bitangents, i));
         });
 }
 

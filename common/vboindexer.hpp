@@ -23,15 +23,25 @@ void indexVBO(const std::vector<glm::vec3>& in_vertices, const std::vector<glm::
               std::vector<glm::vec3>& out_vertices, std::vector<glm::vec2>& out_uvs,
               std::vector<glm::vec3>& out_normals);
 
+namespace ogl {
+// How indexVBO_TBN accumulates the tangents and bitangents of the corners that merge.
+enum class TBNAccumulate {
+    Sum,         // "+=" as the text does: each corner weighs by its vector's length (|dP/du|)
+    Normalized,  // the text's exercise: each normalised before adding, so every corner weighs the same
+};
+}  // namespace ogl
+
 // Like indexVBO (merging on position, uv and normal only). The tangents and bitangents of the
-// corners that merge are summed ("+=" as the text does), not normalised: longer vectors from
-// larger triangles weigh more, and the shader normalises.
+// corners that merge are summed ("+=" as the text does) by default, not normalised: longer
+// vectors (where the texture is stretched more) weigh more, and the shader normalises.
+// A zero vector (a degenerate triangle's) adds nothing under Normalized either.
 void indexVBO_TBN(const std::vector<glm::vec3>& in_vertices, const std::vector<glm::vec2>& in_uvs,
                   const std::vector<glm::vec3>& in_normals, const std::vector<glm::vec3>& in_tangents,
                   const std::vector<glm::vec3>& in_bitangents, std::vector<unsigned int>& out_indices,
                   std::vector<glm::vec3>& out_vertices, std::vector<glm::vec2>& out_uvs,
                   std::vector<glm::vec3>& out_normals, std::vector<glm::vec3>& out_tangents,
-                  std::vector<glm::vec3>& out_bitangents);
+                  std::vector<glm::vec3>& out_bitangents,
+                  ogl::TBNAccumulate accumulate = ogl::TBNAccumulate::Sum);
 
 namespace ogl {
 

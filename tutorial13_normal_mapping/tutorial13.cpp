@@ -23,8 +23,14 @@ int main(int argc, char** argv) {
     ogl::App app(argc, argv, "Tutorial 13 - Normal Mapping",
                  {ogl::cameraKnob(), ogl::Knob::vec3("light-pos", "0,0,4", "light position in world space"),
                   ogl::Knob::number("light-power", 40, "light power", 0, 10000),
-                  ogl::Knob::choice("show", "lighting", "debug lines: normals (blue), tangents (red), bitangents (green)",
-                                    {"lighting", "normal", "tangent", "bitangent"}),
+                  ogl::Knob::choice("show", "lighting",
+                                    "debug lines: normals (blue), tangents (red), bitangents (green); debug colours: "
+                                    "the light's or the eye's direction in tangent space as (v+1)/2",
+                                    {"lighting", "normal", "tangent", "bitangent", "light-direction", "eye-direction"}),
+                  ogl::Knob::choice("tbn-accumulate", "sum",
+                                    "the exercise: indexVBO_TBN sums the merged corners' tangents as the text does, "
+                                    "or normalises each first",
+                                    {"sum", "normalized"}),
                   ogl::textureFilterKnob()});
     if (!app.ok()) return app.exitCode();
 
@@ -45,6 +51,7 @@ int main(int argc, char** argv) {
     GLuint ModelView3x3MatrixID = glGetUniformLocation(programID, "MV3x3");
     GLuint LightID = glGetUniformLocation(programID, "LightPosition_worldspace");
     GLuint LightPowerID = glGetUniformLocation(programID, "LightPower");
+    GLuint ColorDebugID = glGetUniformLocation(programID, "ColorDebug");
 
     // The text loads normal.tga with loadTGA_glfw; upstream later switched to normal.bmp.
     GLuint DiffuseTexture = loadDDS("diffuse.DDS");
@@ -71,8 +78,11 @@ int main(int argc, char** argv) {
     std::vector<glm::vec3> indexed_normals;
     std::vector<glm::vec3> indexed_tangents;
     std::vector<glm::vec3> indexed_bitangents;
+    auto tbnAccumulate = [&app] {
+        return app.knob("tbn-accumulate") == "normalized" ? ogl::TBNAccumulate::Normalized : ogl::TBNAccumulate::Sum;
+    };
     indexVBO_TBN(vertices, uvs, normals, tangents, bitangents, indices, indexed_vertices, indexed_uvs,
-                 indexed_normals, indexed_tangents, indexed_bitangents);
+                 indexed_normals, indexed_tangents, indexed_bitangents, tbnAccumulate());
     std::vector<uint8_t> indexBytes;
     GLenum indexType = ogl::packIndices(indices, indexBytes);
     std::printf("%zu corners indexed into %zu vertices\n", vertices.size(), indexed_vertices.size());
@@ -118,9 +128,19 @@ int main(int argc, char** argv) {
             !(ogl::setTextureFilter(app, DiffuseTexture) && ogl::setTextureFilter(app, NormalTexture) &&
               ogl::setTextureFilter(app, SpecularTexture)))
             break;
+        if (app.changed("tbn-accumulate") && app.frameIndex() > 0) {  // the exercise, changed live
+            indexVBO_TBN(vertices, uvs, normals, tangents, bitangents, indices, indexed_vertices, indexed_uvs,
+                         indexed_normals, indexed_tangents, indexed_bitangents, tbnAccumulate());
+            glBindBuffer(GL_ARRAY_BUFFER, tangentbuffer);
+            glBufferData(GL_ARRAY_BUFFER, indexed_tangents.size() * sizeof(glm::vec3), &indexed_tangents[0],
+                         GL_STATIC_DRAW);
+            glBindBuffer(GL_ARRAY_BUFFER, bitangentbuffer);
+            glBufferData(GL_ARRAY_BUFFER, indexed_bitangents.size() * sizeof(glm::vec3), &indexed_bitangents[0],
+                         GL_STATIC_DRAW);
+        }
         const std::string show = app.knob("show");
-        const bool showLines = show != "lighting";
-        if (app.changed("show") && showLines) {
+        const bool showLines = show == "normal" || show == "tangent" || show == "bitangent";
+        if (app.changed({"show", "tbn-accumulate"}) && showLines) {
             // One line per indexed vertex (the text draws one per index, repeating shared vertices).
             const std::vector<glm::vec3>& along = show == "tangent"     ? indexed_tangents
                                                   : show == "bitangent" ? indexed_bitangents
@@ -156,6 +176,7 @@ int main(int argc, char** argv) {
             glUniformMatrix3fv(ModelView3x3MatrixID, 1, GL_FALSE, &ModelView3x3Matrix[0][0]);
             glUniform3f(LightID, lightPos.x, lightPos.y, lightPos.z);
             glUniform1f(LightPowerID, lightPower);
+            glUniform1i(ColorDebugID, show == "light-direction" ? 1 : show == "eye-direction" ? 2 : 0);
 
             // Bind our diffuse texture in Texture Unit 0
             glActiveTexture(GL_TEXTURE0);

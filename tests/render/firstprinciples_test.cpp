@@ -372,6 +372,29 @@ TEST_P(PerBackend, HalfViewportsAndQuadTransformsDrawOnlyWhereTheyShould) {
     EXPECT_EQ(fixed.second, 0);
 }
 
+TEST_P(PerBackend, ColourDebuggingShowsTheTangentSpaceLightDirection) {
+    // The text's colour debugging, color = (l+1)/2 with l the light's direction in tangent space,
+    // with the light to the right at (4,0,0). On the cylinder's right side l is near the normal
+    // (blue the largest), in the middle near the tangent, +X (red the largest), as the text says;
+    // and at each point it is the analytic one: T = (cos a, 0, -sin a), B = +Y, N = (sin a, 0, cos a).
+    LessonRun run = renderLesson("tutorial13_normal_mapping", GetParam(), "--show light-direction --light-pos 4,0,0");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    glm::mat4 vp = glm::perspective(glm::radians(45.0f), float(W) / H, 0.1f, 100.0f) *
+                   glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 4), glm::vec3(0, 1, 0));
+    for (float degrees : {0.0f, 70.0f}) {
+        float a = glm::radians(degrees);
+        glm::vec3 p(std::sin(a), 0, std::cos(a));
+        glm::vec3 l = glm::normalize(glm::vec3(4, 0, 0) - p);
+        glm::vec3 expected(glm::dot(l, glm::vec3(std::cos(a), 0, -std::sin(a))), l.y, glm::dot(l, p));
+        glm::vec2 at = toPixel(vp, p);
+        const uint8_t* c = run.image.at(int(at.x), int(at.y));
+        glm::vec3 shown = glm::vec3(c[0], c[1], c[2]) / 255.0f * 2.0f - 1.0f;
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(shown[k], expected[k], 0.04) << degrees << " degrees, component " << k;
+        if (degrees == 0.0f) EXPECT_GT(c[0], std::max(c[1], c[2])) << "middle: along the tangent";
+        else EXPECT_GT(c[2], std::max(c[0], c[1])) << "right side: along the normal";
+    }
+}
+
 // Lesson 13 from first principles, with normal maps of one constant tangent-space normal put in
 // through --assets. A flat map must shade like lesson 8's per-fragment Phong on the same mesh; a
 // map leaning towards +u (+v) must move the lit spot towards -u (-v). Breaking the decode, T or B

@@ -70,6 +70,7 @@ INSTANTIATE_TEST_SUITE_P(
         LiveCase{"l11_text", "tutorial11_2d_text", "text", "live", ""},
         LiveCase{"l12_fallback", "tutorial12_extensions", "fallback", "on", "--camera 4,1,3,-126.87,-11.3"},
         LiveCase{"l13_show", "tutorial13_normal_mapping", "show", "tangent", "--camera 4,1,3,-126.87,-11.3"},
+        LiveCase{"l13_show_colour", "tutorial13_normal_mapping", "show", "light-direction", "--light-pos 4,0,0"},
         LiveCase{"l14_variant_depth", "tutorial14_render_to_texture", "variant", "depth", ""},
         LiveCase{"l14_variant_msaa", "tutorial14_render_to_texture", "variant", "msaa", ""},
         LiveCase{"l14_variant_mrt", "tutorial14_render_to_texture", "variant", "mrt", ""},

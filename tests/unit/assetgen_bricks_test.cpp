@@ -19,7 +19,10 @@
 #include <glm/glm.hpp>
 #include <tiny_obj_loader.h>
 
+#include "common/objloader.hpp"
+#include "common/tangentspace.hpp"
 #include "common/texture.hpp"
+#include "common/vboindexer.hpp"
 
 namespace {
 
@@ -224,4 +227,46 @@ TEST_F(BrickAssets, CylinderIsClosedOutwardAndNeedsNoHandednessFlip) {
     EXPECT_EQ(open, 0u) << "closed: every edge shared by two opposite triangles";
     EXPECT_EQ(side, 48u * 8u * 2u);
     EXPECT_EQ(idx.size() / 3, side + 2 * 48u);
+}
+
+TEST_F(BrickAssets, CylinderTangentsAreTheAnalyticOnesSummedOrNormalized) {
+    // Lesson 13's exercise, "normalise the vectors before adding them and look at the result",
+    // measured: the angle of each side vertex's accumulated tangent from the cylinder's analytic
+    // one, dP/du = (cos a, 0, -sin a) at the angle a = atan2(x, z). Every side triangle of this
+    // cylinder has the same |dP/du|, so summing and normalising first give the same directions:
+    // the picture does not change (cases.txt marks --tbn-accumulate normalized same-as-base).
+    std::vector<glm::vec3> vertices, normals, tangents, bitangents;
+    std::vector<glm::vec2> uvs;
+    ASSERT_TRUE(loadOBJ((dir_ / "cylinder.obj").c_str(), vertices, uvs, normals));
+    computeTangentBasis(vertices, uvs, normals, tangents, bitangents);
+    double worst[2] = {0, 0}, worstApart = 0;
+    std::vector<glm::vec3> byWay[2];
+    for (int way = 0; way < 2; ++way) {
+        std::vector<unsigned int> indices;
+        std::vector<glm::vec3> v, n, t, b;
+        std::vector<glm::vec2> uv;
+        indexVBO_TBN(vertices, uvs, normals, tangents, bitangents, indices, v, uv, n, t, b,
+                     way ? ogl::TBNAccumulate::Normalized : ogl::TBNAccumulate::Sum);
+        for (size_t i = 0; i < v.size(); ++i) {
+            if (std::fabs(n[i].y) > 0.01f) continue;  // the caps
+            float a = std::atan2(v[i].x, v[i].z);
+            glm::vec3 analytic(std::cos(a), 0, -std::sin(a));
+            glm::vec3 along = glm::normalize(t[i]);
+            worst[way] = std::max(worst[way], double(std::acos(std::min(1.0f, glm::dot(along, analytic)))));
+            byWay[way].push_back(along);
+        }
+    }
+    ASSERT_EQ(byWay[0].size(), byWay[1].size());
+    ASSERT_EQ(byWay[0].size(), 9u * 49u);  // 9 rings of 48 columns, and the seam's repeated column
+    for (size_t i = 0; i < byWay[0].size(); ++i)
+        worstApart = std::max(worstApart, double(glm::length(byWay[0][i] - byWay[1][i])));
+    // Within 0.1 degrees (measured: 0.02), though a chord of the 48 segments is 3.75 degrees off:
+    // computeTangentBasis makes each corner's tangent orthogonal to the smooth normal, and what
+    // remains of a chord then is the analytic direction.
+    const double tenthOfADegree = 0.1 * 3.14159265 / 180;
+    EXPECT_LT(worst[0], tenthOfADegree) << "sum";
+    EXPECT_LT(worst[1], tenthOfADegree) << "normalized";
+    EXPECT_LT(worstApart, 1e-5) << "the two ways agree on this cylinder";
+    std::printf("cylinder tangents from the analytic ones: sum %.3f, normalized %.3f degrees at most; apart %.2g\n",
+                worst[0] * 180 / 3.14159265, worst[1] * 180 / 3.14159265, worstApart);
 }

@@ -38,9 +38,9 @@ Indexed indexed(const Corners& c) {
     return out;
 }
 
-Indexed indexedTBN(const Corners& c) {
+Indexed indexedTBN(const Corners& c, ogl::TBNAccumulate accumulate = ogl::TBNAccumulate::Sum) {
     Indexed out;
-    indexVBO_TBN(c.v, c.uv, c.n, c.t, c.b, out.indices, out.v, out.uv, out.n, out.t, out.b);
+    indexVBO_TBN(c.v, c.uv, c.n, c.t, c.b, out.indices, out.v, out.uv, out.n, out.t, out.b, accumulate);
     EXPECT_EQ(out.indices.size(), c.v.size());
     EXPECT_EQ(out.t.size(), out.v.size());
     EXPECT_EQ(out.b.size(), out.v.size());
@@ -259,6 +259,30 @@ TEST(VboIndexer, TbnSumsTheTangentsOfMergedVertices) {
     Indexed plain = indexed(c);
     EXPECT_EQ(plain.indices, out.indices);
     EXPECT_EQ(plain.v, out.v);
+}
+
+TEST(VboIndexer, TbnNormalizedAddsEachCornersUnitVector) {
+    // Lesson 13's exercise: the same corners as above, each vector normalised before it is added.
+    Corners c;
+    c.add({1, 0, 0}, {0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0});
+    c.add({2, 0, 0}, {0, 0}, {0, 0, 1}, {3, 0, 0}, {0, 0, 0});  // alone: normalised; a zero stays zero
+    c.add({1, 0, 0}, {0, 0}, {0, 0, 1}, {0.5f, 0.5f, 0}, {0, 2, 0});
+    c.add({1, 0, 0}, {0, 0}, {0, 0, 1}, {0, 0, 0.25f}, {-1, 0, 0});
+    Indexed out = indexedTBN(c, ogl::TBNAccumulate::Normalized);
+    EXPECT_EQ(out.indices, (std::vector<unsigned int>{0, 1, 0, 0}));
+    const float h = std::sqrt(0.5f);
+    EXPECT_NEAR(glm::length(out.t[0] - glm::vec3(1 + h, h, 1)), 0.0f, 1e-6f);
+    EXPECT_EQ(out.b[0], glm::vec3(-1, 2, 0));
+    EXPECT_EQ(out.t[1], glm::vec3(1, 0, 0));
+    EXPECT_EQ(out.b[1], glm::vec3(0, 0, 0));
+    // Where the merged vectors differ in length, the two ways point differently: the sum leans
+    // towards the longer one (the more stretched texture), the normalised sum bisects them.
+    Corners skew;
+    skew.add({0, 0, 0}, {0, 0}, {0, 0, 1}, {1, 0, 0});
+    skew.add({0, 0, 0}, {0, 0}, {0, 0, 1}, {0, 4, 0});
+    glm::vec3 summed = indexedTBN(skew).t[0], normalised = indexedTBN(skew, ogl::TBNAccumulate::Normalized).t[0];
+    EXPECT_NEAR(std::atan2(summed.y, summed.x), std::atan2(4.0f, 1.0f), 1e-6f);
+    EXPECT_NEAR(std::atan2(normalised.y, normalised.x), std::atan2(1.0f, 1.0f), 1e-6f);
 }
 
 TEST(VboIndexer, TbnMissingTangentsReadAsZero) {
