@@ -149,8 +149,9 @@ bool wantsTurning(GLFWwindow* window, const App& app) {
 
 }  // namespace ogl
 
-void computeMatricesFromInputs() {
-    using namespace ogl;
+namespace ogl {
+
+InputState readInputs() {
     App* app = App::current();
     Controls& c = controls();
     InputState in;
@@ -185,8 +186,12 @@ void computeMatricesFromInputs() {
         if (!app->uiWantsMouse()) in.scroll = g_scroll;  // the wheel over the overlay scrolls it
         g_scroll = 0;
     }
-    c.update(in);
+    return in;
 }
+
+}  // namespace ogl
+
+void computeMatricesFromInputs() { ogl::controls().update(ogl::readInputs()); }
 
 glm::mat4 getViewMatrix() { return ogl::controls().viewMatrix(); }
 glm::mat4 getProjectionMatrix() { return ogl::controls().projectionMatrix(); }

@@ -57,6 +57,11 @@ private:
     glm::mat4 view_ = glm::mat4(1.0f), projection_ = glm::mat4(1.0f);
 };
 
+// This frame's input, as computeMatricesFromInputs reads it (and a new --camera pose, which it
+// puts into controls()), without moving the camera: for a lesson that binds the keys and the
+// wheel to something else (lesson 6's orbit). Headless: no keys, no wheel. Call it once a frame.
+InputState readInputs();
+
 // The --camera knob every lesson with these controls offers.
 Knob cameraKnob();
 

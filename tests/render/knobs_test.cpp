@@ -57,6 +57,8 @@ INSTANTIATE_TEST_SUITE_P(
         LiveCase{"l05_format_dds_nearest", "tutorial05_textured_cube", "format", "dds", "--texture-filter nearest"},
         LiveCase{"l05_texture_filter", "tutorial05_textured_cube", "texture-filter", "nearest", ""},
         LiveCase{"l06_orbit", "tutorial06_keyboard_and_mouse", "orbit", "on", ""},
+        LiveCase{"l06_orbit_radius", "tutorial06_keyboard_and_mouse", "orbit-radius", "3", "--orbit"},
+        LiveCase{"l06_orbit_height", "tutorial06_keyboard_and_mouse", "orbit-height", "-1", "--orbit"},
         LiveCase{"l06_camera", "tutorial06_keyboard_and_mouse", "camera", "3,2,4,-143.13,-21.8", ""},
         LiveCase{"l07_model", "tutorial07_model_loading", "model", "suzanne.obj", "--texture uvmap.DDS"},
         LiveCase{"l07_texture", "tutorial07_model_loading", "texture", "uvmap.DDS", ""},
@@ -111,6 +113,19 @@ INSTANTIATE_TEST_SUITE_P(
                  "--scene yard --collide planes --restitution 0 --gravity -60 --dt 0.2 --camera 0,-1.8,-13,180,-15",
                  false}),
     [](const ::testing::TestParamInfo<LiveCase>& info) { return info.param.name; });
+
+TEST(LiveKnobs, ANewOrbitSpeedGoesOnFromTheAngleReached) {
+    // Lesson 6's orbit angle is phase + speed * time: speed 0 from frame 5 on holds the angle of
+    // frame 5, which a run of 6 frames (0 to 5) at the default speed ends on, bit for bit.
+    LessonRun held = renderLesson("tutorial06_keyboard_and_mouse", "egl", "--orbit --frames 20 --set orbit-speed=0@5");
+    LessonRun sixFrames = renderLesson("tutorial06_keyboard_and_mouse", "egl", "--orbit --frames 6");
+    LessonRun twenty = renderLesson("tutorial06_keyboard_and_mouse", "egl", "--orbit --frames 20");
+    ASSERT_EQ(held.exitCode, 0) << held.output;
+    ASSERT_EQ(sixFrames.exitCode, 0) << sixFrames.output;
+    ASSERT_EQ(twenty.exitCode, 0) << twenty.output;
+    EXPECT_EQ(ogl::compareImages(held.image, sixFrames.image, 0).failing, 0u);
+    EXPECT_GT(ogl::compareImages(held.image, twenty.image, 8).failing, 1000u) << "and without the change it moves on";
+}
 
 TEST(LiveKnobs, ASetOfAnUnknownKnobOrABadValueIsRefusedAtTheStart) {
     LessonRun unknown = runCommand(lessonPath("tutorial16_shadowmaps") + " --backend egl --set frobnicate=1@3");

@@ -170,6 +170,49 @@ TEST(WindowInput, WheelNarrowsTheFieldOfViewByFiveDegrees) {
     EXPECT_NEAR(coveredWidth(window), expected, 2.0) << "width before: " << before;
 }
 
+// The last value a knob was set to while the lesson ran ("--verbose": "<lesson>: frame N: --NAME V").
+std::string lastSetValue(const std::string& log, const std::string& knob) {
+    const std::string key = ": --" + knob + " ";
+    std::string value;
+    for (size_t at = log.find(key); at != std::string::npos; at = log.find(key, at + 1)) {
+        size_t end = log.find('\n', at);
+        value = log.substr(at + key.size(), end == std::string::npos ? std::string::npos : end - at - key.size());
+    }
+    return value;
+}
+
+TEST(WindowInput, OrbitExerciseTheWheelAndTheKeysDriveTheOrbitsKnobs) {
+    // Lesson 6's exercise: with --orbit the wheel steps the radius by 0.5 and Up raises the orbit
+    // by 2 units/s, through the knobs; the window's last picture is then the headless one of those
+    // knob values. Speed 0 holds the camera at angle 0, so the frame count does not matter.
+    Session s;
+    ASSERT_TRUE(s.x.ok());
+    const std::string orbit = "--orbit --orbit-speed 0 ";
+    WindowLesson lesson(s.x, lessonPath("tutorial06_keyboard_and_mouse"),
+                        windowFlags(orbit + "--dt 0.005 --screenshot final.png"), s.dir);
+    ASSERT_TRUE(lesson.waitFor("stats: frame 10:")) << lesson.log();
+    ASSERT_TRUE(lesson.xdotool("click 4"));  // one step up: in by 0.5
+    ASSERT_TRUE(lesson.waitFrames(3));
+    ASSERT_TRUE(lesson.xdotool("keydown Up"));
+    ASSERT_TRUE(lesson.waitFrames(5));
+    ASSERT_TRUE(lesson.xdotool("keyup Up"));
+    ASSERT_TRUE(lesson.waitFrames(3));
+    ASSERT_TRUE(lesson.xdotool("key Escape"));
+    ASSERT_EQ(lesson.waitExit(), 0) << lesson.log();
+    const std::string radius = lastSetValue(lesson.log(), "orbit-radius");
+    const std::string height = lastSetValue(lesson.log(), "orbit-height");
+    ASSERT_FALSE(radius.empty()) << lesson.log();
+    ASSERT_FALSE(height.empty()) << lesson.log();
+    EXPECT_DOUBLE_EQ(std::stod(radius), 4.5);
+    EXPECT_GT(std::stod(height), 2.0 + 2 * 0.005 * 4) << "held for at least 5 frames";
+    EXPECT_EQ(lastSetValue(lesson.log(), "orbit-speed"), "") << "no Left/Right, no change of speed";
+    ogl::Image window = load(s.dir + "/final.png");
+    EXPECT_TRUE(sameWithinGoldenTolerance(
+        window, headless("tutorial06_keyboard_and_mouse", orbit + "--orbit-radius " + radius + " --orbit-height " + height)));
+    EXPECT_FALSE(sameWithinGoldenTolerance(window, headless("tutorial06_keyboard_and_mouse", orbit)))
+        << "the orbit should have moved";
+}
+
 TEST(WindowInput, EscQuitsWithStatus0AndTheTitleIsTheLessons) {
     Lesson6 s;
     std::string name;
