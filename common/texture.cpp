@@ -122,7 +122,7 @@ GLenum s3tcFormat(ogl::DdsImage::Format f) {
     }
 }
 
-GLuint uploadDds(const std::string& path, const ogl::DdsImage& image) {
+GLuint uploadDds(const std::string& path, const ogl::DdsImage& image, bool limitLevels) {
     if (!fitsGL(path, image.width, image.height)) return 0;
     using Format = ogl::DdsImage::Format;
     const bool dxt = image.format == Format::DXT1 || image.format == Format::DXT3 || image.format == Format::DXT5;
@@ -152,9 +152,11 @@ GLuint uploadDds(const std::string& path, const ogl::DdsImage& image) {
     }
     // Only the levels in the file: MAX_LEVEL makes a partial chain complete, and one level needs a
     // non-mipmap filter (the text sets none, so a DDS without its full chain samples black).
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(image.levels.size()) - 1);
-    setWrapAndFilters(image.levels.size() > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    if (limitLevels) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(image.levels.size()) - 1);
+    }
+    setWrapAndFilters(image.levels.size() > 1 || !limitLevels ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
     return finish(textureID, path);
 }
 
@@ -183,15 +185,27 @@ GLuint loadTGA_glfw(const char* imagepath) {
 }
 
 // The text flips V in the UVs for DDS ("反转UV坐标"); the rows are flipped here instead, so no UV change is needed.
-GLuint loadDDS(const char* imagepath) {
+GLuint loadDDS(const char* imagepath) { return ogl::loadDDS(imagepath, ogl::DdsLoadOptions()); }
+
+GLuint ogl::loadDDS(const char* imagepath, const DdsLoadOptions& options) {
     std::string path, bytes, error;
     if (!readImage("loadDDS", imagepath, path, bytes)) return 0;
     ogl::DdsImage image;
-    if (!ogl::decodeDDS(bytesOf(bytes), bytes.size(), image, error)) {
+    if (!ogl::decodeDDS(bytesOf(bytes), bytes.size(), image, error, options.flipRows)) {
         complain(path, error);
         return 0;
     }
-    return uploadDds(path, image);
+    if (options.summary) {
+        size_t rgba8 = 0;
+        for (const DdsImage::Level& level : image.levels) rgba8 += size_t(level.width) * size_t(level.height) * 4;
+        const char* names[] = {"DXT1", "DXT3", "DXT5", "RGB8", "RGBA8"};
+        char line[256];
+        std::snprintf(line, sizeof line, "%s: %s, %dx%d, %zu level%s, %zu bytes: 1/%.2f of RGBA8's %zu bytes",
+                      imagepath, names[int(image.format)], image.width, image.height, image.levels.size(),
+                      image.levels.size() == 1 ? "" : "s", bytes.size(), double(rgba8) / double(bytes.size()), rgba8);
+        *options.summary = line;
+    }
+    return uploadDds(path, image, options.limitLevels);
 }
 
 namespace ogl {

@@ -52,8 +52,9 @@ struct DdsImage {
     std::vector<Level> levels;  // already in GL row order (bottom first); level i is max(1, size >> i)
 };
 // Uncompressed DDS (16/24/32 bits with masks) comes out as RGB8 or RGBA8; DXT chains that cannot
-// be flipped exactly (see above) come out decompressed as RGBA8.
-bool decodeDDS(const uint8_t* data, size_t size, DdsImage& out, std::string& error);
+// be flipped exactly (see above) come out decompressed as RGBA8. With flipRows false the levels
+// keep the file's row order, top row first (lesson 5's --dds-flip off and shader).
+bool decodeDDS(const uint8_t* data, size_t size, DdsImage& out, std::string& error, bool flipRows = true);
 
 // CPU DXT decoder: `blocks` holds ((width+3)/4) * ((height+3)/4) blocks; `rgba` receives
 // width * height * 4 bytes in the blocks' row order (top row first, as stored in a DDS file).
@@ -93,3 +94,18 @@ GLuint loadBMP_custom(const char* imagepath);
 GLuint loadTGA_glfw(const char* imagepath);
 inline GLuint loadTGA(const char* imagepath) { return loadTGA_glfw(imagepath); }
 GLuint loadDDS(const char* imagepath);
+
+namespace ogl {
+// What our loadDDS does beyond the text's, each of which lesson 5's exercises can turn off.
+struct DdsLoadOptions {
+    // DirectX stores the top row first, GL reads the bottom row first: the text leaves the flip to
+    // its reader (its exercise); loadDDS flips the rows, so every format's UVs are the same.
+    bool flipRows = true;
+    // MAX_LEVEL = the file's last level, and a filter without mipmaps for a file of one level. The
+    // text sets neither: a DDS exported without mipmaps is then incomplete and samples black.
+    bool limitLevels = true;
+    // When set: the file's size and its ratio to RGBA8 of the same levels, in one line.
+    std::string* summary = nullptr;
+};
+GLuint loadDDS(const char* imagepath, const DdsLoadOptions& options);
+}  // namespace ogl

@@ -574,7 +574,7 @@ std::string fourCCText(uint32_t code) {
 
 }  // namespace
 
-static bool decodeDDSInto(const uint8_t* data, size_t size, DdsImage& out, std::string& error) {
+static bool decodeDDSInto(const uint8_t* data, size_t size, DdsImage& out, std::string& error, bool flip) {
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the DDS header is copied as it is: little-endian only");
     out = DdsImage{};
     if (size == 0) return fail(error, "empty file");
@@ -666,7 +666,7 @@ static bool decodeDDSInto(const uint8_t* data, size_t size, DdsImage& out, std::
                         w, hh, bytes, pos, size);
         out.levels.push_back({w, hh, std::vector<uint8_t>(data + pos, data + pos + bytes)});
         pos += bytes;
-        if (compressed && hh > 4 && hh % 4 != 0) cpuFlip = true;
+        if (flip && compressed && hh > 4 && hh % 4 != 0) cpuFlip = true;
     }
 
     for (DdsImage::Level& level : out.levels) {
@@ -677,14 +677,14 @@ static bool decodeDDSInto(const uint8_t* data, size_t size, DdsImage& out, std::
                 const uint32_t v = readLE(&level.bytes[p * size_t(pixelBytes)], pixelBytes);
                 for (int c = 0; c < channelCount; ++c) rgb[p * size_t(channelCount) + size_t(c)] = channels[c].get(v);
             }
-            flipRows(rgb, size_t(level.width) * size_t(channelCount), size_t(level.height));
+            if (flip) flipRows(rgb, size_t(level.width) * size_t(channelCount), size_t(level.height));
             level.bytes.swap(rgb);
         } else if (cpuFlip) {  // blocks of 4 rows cannot be flipped exactly here: decode, then flip
             std::vector<uint8_t> rgba;
             decompressDXT(out.format, level.bytes.data(), level.bytes.size(), level.width, level.height, rgba);
             flipRows(rgba, size_t(level.width) * 4, size_t(level.height));
             level.bytes.swap(rgba);
-        } else {
+        } else if (flip) {
             flipDxtLevel(out.format, level.bytes, level.width, level.height);
         }
     }
@@ -703,8 +703,8 @@ bool decodeTGA(const uint8_t* data, size_t size, Pixels& out, std::string& error
     out = Pixels{};
     return false;
 }
-bool decodeDDS(const uint8_t* data, size_t size, DdsImage& out, std::string& error) {
-    if (decodeDDSInto(data, size, out, error)) return true;
+bool decodeDDS(const uint8_t* data, size_t size, DdsImage& out, std::string& error, bool flipRows) {
+    if (decodeDDSInto(data, size, out, error, flipRows)) return true;
     out = DdsImage{};
     return false;
 }

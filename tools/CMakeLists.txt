@@ -19,6 +19,8 @@ set_target_properties(assetgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 # The files assetgen writes (`assetgen --list`; the test below keeps the two lists equal).
 set(OGL_ASSET_FILES
   uvtemplate.bmp uvtemplate.tga uvtemplate.DDS uvmap.DDS
+  uvtemplate_dxt3.DDS uvtemplate_dxt5.DDS uvtemplate_rgba.DDS
+  uvtemplate_nomips.DDS uvtemplate_dxt3_nomips.DDS uvtemplate_dxt5_nomips.DDS uvtemplate_rgba_nomips.DDS
   cube.obj cube.mtl suzanne.obj room_thickwalls.obj shadow_field.obj room.obj
   cylinder.obj cylinder.mtl diffuse.DDS normal.bmp specular.DDS
   Holstein.DDS

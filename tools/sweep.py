@@ -300,6 +300,25 @@ class Sweep:
                 self.record(f"texture filter ({short})", L, fl, "anisotropic, 2x size, 2x2 down", png, ref_png, b,
                             progress=f"{short} texture filter {fl}")
 
+    def dds(self):
+        """Lesson 5's DDS exercises: each format against the uncompressed texture (same filtering),
+        and the three fixes of a DDS exported without mipmaps against a 4x supersampled frame."""
+        L, f, w = "tutorial05_textured_cube", self.a.cheap_frames, self.a.cheap_warmup
+        ref_png = os.path.join(self.img, "lesson05-dds-none.png")
+        self.render(L, ["--format", "dds", "--dds-format", "none"], ref_png, 3, 0, bench=False)
+        for fmt in ("dxt1", "dxt3", "dxt5", "none"):
+            png = os.path.join(self.img, f"lesson05-dds-{fmt}.png")
+            b = self.render(L, ["--format", "dds", "--dds-format", fmt], png, f, w)
+            self.record("DDS format (lesson05)", L, fmt, "uncompressed DDS", png, ref_png, b,
+                        progress=f"lesson05 dds-format {fmt}")
+        ss_png = os.path.join(self.img, "lesson05-mipmaps-ref-ssaa4.png")
+        self.supersampled(L, ["--format", "dds", "--dds-format", "none", "--texture-filter", "anisotropic"], ss_png, 3)
+        for fix in ("file", "generate", "no-mip-filter", "max-level"):
+            png = os.path.join(self.img, f"lesson05-mipmaps-{fix}.png")
+            b = self.render(L, ["--format", "dds", "--mipmaps", fix], png, f, w)
+            self.record("DDS mipmaps (lesson05)", L, fix, "uncompressed, anisotropic, 2x size, 2x2 down", png, ss_png, b,
+                        progress=f"lesson05 mipmaps {fix}")
+
     def particles(self):
         # --dt 0.1 (the longest step the simulation takes) fills the fountain 6x faster than 1/60:
         # at most 16 ms worth of rate spawns a frame, so rate 1.25 N gives 0.02 N a step, and a 5 s
@@ -545,7 +564,7 @@ def main():
     ap.add_argument("--lightmap-size", type=int, default=1024)
     ap.add_argument("--lightmap-samples", type=lambda s: [int(v) for v in s.split(",")],
                     default=[4, 8, 16, 32, 64, 128, 256])
-    ap.add_argument("--only", default="shadow,truth,msaa,texfilter,particles,effects,lightmap",
+    ap.add_argument("--only", default="shadow,truth,msaa,texfilter,dds,particles,effects,lightmap",
                     help="comma-separated knobs to sweep")
     a = ap.parse_args()
 
@@ -556,8 +575,8 @@ def main():
         sys.exit(f"sweep: --size expects WxH, got {a.size!r}")
     knobs = a.only.split(",")
     for knob in knobs:
-        if knob not in ("shadow", "truth", "msaa", "texfilter", "particles", "effects", "lightmap"):
-            sys.exit(f"sweep: unknown knob {knob!r} (shadow, truth, msaa, texfilter, particles, effects, lightmap)")
+        if knob not in ("shadow", "truth", "msaa", "texfilter", "dds", "particles", "effects", "lightmap"):
+            sys.exit(f"sweep: unknown knob {knob!r} (shadow, truth, msaa, texfilter, dds, particles, effects, lightmap)")
     os.makedirs(a.out, exist_ok=True)
     t0 = time.monotonic()
     s = Sweep(a)

@@ -229,6 +229,50 @@ void expectPixel(const ogl::Image& img, glm::vec2 p, glm::vec3 expected, const c
 }
 }  // namespace
 
+TEST_P(PerBackend, DdsExercisesFlipFormatsAndMipmapsDoWhatTheTextSays) {
+    auto run = [&](const std::string& flags) {
+        LessonRun r = renderLesson("tutorial05_textured_cube", GetParam(), "--format dds " + flags);
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        return r;
+    };
+    auto differing = [](const LessonRun& a, const LessonRun& b, int tolerance) {
+        return ogl::compareImages(a.image, b.image, tolerance).failing;
+    };
+    LessonRun loader = run(""), off = run("--dds-flip off"), shader = run("--dds-flip shader");
+    // The flip in the shader undoes the rows the loader left as stored; without it the picture
+    // is another one (upside down).
+    EXPECT_EQ(differing(shader, loader, 1), 0u);
+    EXPECT_GT(differing(off, loader, 8), 10000u);
+    // DXT3 and DXT5 store the colours as DXT1 does, at twice the size, plus an alpha this texture
+    // does not use: the same picture. Uncompressed, the texels are the picture's own.
+    EXPECT_EQ(differing(run("--dds-format dxt3"), loader, 0), 0u);
+    EXPECT_EQ(differing(run("--dds-format dxt5"), loader, 0), 0u);
+    LessonRun rgba = run("--dds-format none");
+    EXPECT_GT(differing(rgba, loader, 3), 1000u);
+    EXPECT_EQ(differing(rgba, loader, 40), 0u) << "DXT1 errs on this texture by at most 22/255 (measured)";
+    EXPECT_NE(rgba.output.find("uvtemplate_rgba.DDS: RGBA8, 512x512, 10 levels, 1398228 bytes: 1/1.00 of RGBA8's"),
+              std::string::npos) << rgba.output;
+    EXPECT_NE(loader.output.find("uvtemplate.DDS: DXT1, 512x512, 10 levels, 174904 bytes: 1/7.99 of RGBA8's"),
+              std::string::npos) << loader.output;
+    // Exported without mipmaps and loaded as the text loads it, the texture is incomplete: every
+    // pixel of the cube is black. Each of the three fixes shows the texture again.
+    LessonRun none = run("--mipmaps none");
+    int cube = 0, black = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (!isColor(loader.image.at(x, y), kClear)) {
+                ++cube;
+                const uint8_t zero[3] = {0, 0, 0};
+                black += isColor(none.image.at(x, y), zero);
+            }
+    EXPECT_GT(cube, 10000);
+    EXPECT_EQ(black, cube);
+    LessonRun generate = run("--mipmaps generate"), noMip = run("--mipmaps no-mip-filter"), maxLevel = run("--mipmaps max-level");
+    EXPECT_GT(ogl::compareImages(generate.image, loader.image, 0).psnr, 40.0) << "glGenerateMipmap: nearly the file's mipmaps";
+    EXPECT_EQ(differing(noMip, maxLevel, 0), 0u) << "both sample level 0 alone";
+    EXPECT_GT(differing(noMip, loader, 8), 1000u) << "and alias where the cube is minified";
+}
+
 TEST_P(PerBackend, BlendedSquaresHaveTheColoursTheBlendEquationGives) {
     // The text's red and green 50% squares: red at z=+0.5 in front of green at z=-0.5, seen
     // from the controls' start pose (0,0,5) looking down -Z with a 45° field of view.

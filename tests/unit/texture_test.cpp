@@ -1067,6 +1067,35 @@ TEST(DdsDxtFlip, FlippedBlocksDecodeToTheFlippedPictureForEveryHeightUpTo16) {
             }
 }
 
+TEST(DdsDecode, WithoutTheFlipKeepsTheFilesRowOrder) {
+    // Lesson 5's --dds-flip off and shader: the rows as DirectX stores them, top row first, for
+    // DXT blocks (even at heights a block flip cannot do exactly) and for uncompressed texels.
+    for (Format f : {Format::DXT1, Format::DXT3, Format::DXT5})
+        for (int h : {4, 8, 6}) {
+            Bytes blocks = randomBytes(dxtLevelBytes(f, 8, h), uint32_t(300 + h));
+            Bytes file = writeDDS(dxtSpec(f, 8, uint32_t(h), 1), {blocks});
+            ogl::DdsImage image;
+            std::string error;
+            ASSERT_TRUE(ogl::decodeDDS(file.data(), file.size(), image, error, false)) << error;
+            EXPECT_EQ(image.format, f) << "kept as blocks";
+            ASSERT_EQ(image.levels.size(), 1u);
+            EXPECT_EQ(image.levels[0].bytes, blocks) << nameOf(f) << " 8x" << h;
+        }
+    DdsSpec s;
+    s.width = 5, s.height = 3, s.mipMapCount = 1;
+    s.pfFlags = ogl::dds::kPfRGB | ogl::dds::kPfAlphaPixels, s.bitCount = 32;
+    const uint32_t masks[4] = {0xff, 0xff00, 0xff0000, 0xff000000};
+    std::copy(masks, masks + 4, s.masks);
+    Picture p = makePicture(5, 3, 91, true), want;
+    Bytes file = writeDDS(s, {ddsLevelByMasks(p, masks, 32, want)});
+    ogl::DdsImage kept, flipped;
+    std::string error;
+    ASSERT_TRUE(ogl::decodeDDS(file.data(), file.size(), kept, error, false)) << error;
+    ASSERT_TRUE(ogl::decodeDDS(file.data(), file.size(), flipped, error)) << error;
+    EXPECT_EQ(kept.levels[0].bytes, want.rgba) << "top row first, as stored";
+    EXPECT_EQ(flipped.levels[0].bytes, glOrder(want, 4).data) << "and by default bottom row first";
+}
+
 TEST(DdsDxtFlip, UnevenHeightsAbove4DecodeTheWholeChainOnTheCpu) {
     struct Case {
         Format f;

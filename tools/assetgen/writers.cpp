@@ -114,6 +114,7 @@ const char* dxtName(DxtFormat f) {
         case DxtFormat::DXT1: return "DXT1";
         case DxtFormat::DXT3: return "DXT3";
         case DxtFormat::DXT5: return "DXT5";
+        case DxtFormat::None: return "RGBA8";
     }
     return "?";
 }
@@ -165,6 +166,7 @@ void compressBlock(const Canvas& level, int bx, int by, DxtFormat format, uint8_
             }
             stb_compress_dxt_block(dest + 8, block, 0, STB_DXT_HIGHQUAL);
             break;
+        case DxtFormat::None: break;  // not block-compressed: encodeDDS copies the texels
     }
 }
 
@@ -173,6 +175,7 @@ void compressBlock(const Canvas& level, int bx, int by, DxtFormat format, uint8_
 std::vector<uint8_t> encodeDDS(const Canvas& image, DxtFormat format, uint32_t* mipCount, int maxLevels) {
     namespace dds = ogl::dds;
     const uint32_t blockBytes = format == DxtFormat::DXT1 ? 8 : 16;
+    const bool raw = format == DxtFormat::None;
     std::vector<Canvas> levels = mipChain(image);
     if (maxLevels > 0 && size_t(maxLevels) < levels.size()) levels.resize(size_t(maxLevels));
     const uint32_t w = uint32_t(image.width()), h = uint32_t(image.height());
@@ -180,16 +183,23 @@ std::vector<uint8_t> encodeDDS(const Canvas& image, DxtFormat format, uint32_t* 
     dds::Header header{};
     header.size = sizeof(dds::Header);
     header.flags = dds::kFlagCaps | dds::kFlagHeight | dds::kFlagWidth | dds::kFlagPixelFormat |
-                   dds::kFlagMipMapCount | dds::kFlagLinearSize;
+                   dds::kFlagMipMapCount | (raw ? dds::kFlagPitch : dds::kFlagLinearSize);
     header.height = h;
     header.width = w;
-    header.pitchOrLinearSize = uint32_t(dds::compressedLevelSize(w, h, blockBytes));
+    header.pitchOrLinearSize = raw ? w * 4 : uint32_t(dds::compressedLevelSize(w, h, blockBytes));
     header.mipMapCount = uint32_t(levels.size());
     header.pixelFormat.size = sizeof(dds::PixelFormat);
-    header.pixelFormat.flags = dds::kPfFourCC;
-    header.pixelFormat.fourCC = format == DxtFormat::DXT1   ? dds::kDXT1
-                                : format == DxtFormat::DXT3 ? dds::kDXT3
-                                                            : dds::kDXT5;
+    if (raw) {  // bytes R, G, B, A in that order: little-endian masks
+        header.pixelFormat.flags = dds::kPfRGB | dds::kPfAlphaPixels;
+        header.pixelFormat.rgbBitCount = 32;
+        header.pixelFormat.rBitMask = 0x000000ffu, header.pixelFormat.gBitMask = 0x0000ff00u;
+        header.pixelFormat.bBitMask = 0x00ff0000u, header.pixelFormat.aBitMask = 0xff000000u;
+    } else {
+        header.pixelFormat.flags = dds::kPfFourCC;
+        header.pixelFormat.fourCC = format == DxtFormat::DXT1   ? dds::kDXT1
+                                    : format == DxtFormat::DXT3 ? dds::kDXT3
+                                                                : dds::kDXT5;
+    }
     header.caps = dds::kCapsTexture | (levels.size() > 1 ? dds::kCapsComplex | dds::kCapsMipMap : 0);
 
     std::vector<uint8_t> out;
@@ -199,6 +209,10 @@ std::vector<uint8_t> encodeDDS(const Canvas& image, DxtFormat format, uint32_t* 
     std::memcpy(words, &header, sizeof header);
     for (uint32_t word : words) put32(out, word);
     for (const Canvas& level : levels) {
+        if (raw) {  // the canvas is RGBA, top row first, as DirectX stores it
+            out.insert(out.end(), level.rgba().begin(), level.rgba().end());
+            continue;
+        }
         const int bw = (level.width() + 3) / 4, bh = (level.height() + 3) / 4;
         size_t start = out.size();
         out.resize(start + size_t(bw) * size_t(bh) * blockBytes);

@@ -38,13 +38,14 @@ std::vector<uint8_t> encodeBMP(const Canvas& image);
 // RLE-compressed TGA (image type 10), 24-bit, bottom-left origin, through stb_image_write.
 std::vector<uint8_t> encodeTGA(const Canvas& image);
 
-enum class DxtFormat { DXT1, DXT3, DXT5 };
+// None: uncompressed 32-bit RGBA (the format lesson 5's exercise compares the DXT ones with).
+enum class DxtFormat { DXT1, DXT3, DXT5, None };
 const char* dxtName(DxtFormat f);
 // Every mip level down to 1x1, each a 2x2 box filter of the one above (a side of 1 stays 1).
 std::vector<Canvas> mipChain(const Canvas& image);
 // A DDS file: magic, header (common/dds_format.hpp), then every level of mipChain(image) (the first
 // `maxLevels` only, if > 0), each stored top row first as DirectX does. DXT1 ignores alpha; DXT3
-// keeps 4 bits of it; DXT5 interpolates it.
+// keeps 4 bits of it; DXT5 interpolates it; None keeps every texel's 8 bits of R, G, B and A.
 std::vector<uint8_t> encodeDDS(const Canvas& image, DxtFormat format, uint32_t* mipCount = nullptr, int maxLevels = 0);
 
 // Writes to a temporary file beside `path` and renames it into place, so a reader (or an interrupted
