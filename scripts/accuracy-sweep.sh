@@ -9,6 +9,7 @@
 #   texfilter  lessons 5, 6, 13, 18 --texture-filter nearest..anisotropic (ref: 4x SSAA anisotropic)
 #   dds        lesson 5 --dds-format dxt1..none (ref: the uncompressed DDS) and --mipmaps file, generate,
 #              no-mip-filter, max-level (ref: 4x SSAA anisotropic of the uncompressed DDS)
+#   tbn        lesson 13 --tbn-accumulate sum/normalized                (ref: sum)
 #   particles  lesson 18 --sort std/fast/none and --sim gpu at 10k/100k/1M live  (ref: std, same count)
 #   effects    lesson 18's going-further knobs at 10k/100k/1M live (ref: the plain fountain or yard, same count)
 #   lightmap   lightmapbaker --samples 4..256, seen by lesson 15   (ref: 256 samples)

@@ -319,6 +319,18 @@ class Sweep:
             self.record("DDS mipmaps (lesson05)", L, fix, "uncompressed, anisotropic, 2x size, 2x2 down", png, ss_png, b,
                         progress=f"lesson05 mipmaps {fix}")
 
+    def tbn(self):
+        """Lesson 13's exercise: indexVBO_TBN summing or normalising the merged tangents, seen from
+        the side where the bricks' relief shows (the reference: the text's sum). Setup work only."""
+        L, f, w = "tutorial13_normal_mapping", self.a.cheap_frames, self.a.cheap_warmup
+        ref_png = None
+        for way in ("sum", "normalized"):
+            png = os.path.join(self.img, f"lesson13-tbn-{way}.png")
+            b = self.render(L, ["--camera", "4,1,3,-126.87,-11.3", "--tbn-accumulate", way], png, f, w)
+            ref_png = ref_png or png
+            self.record("TBN accumulation (lesson13)", L, way, "sum", png, ref_png, b,
+                        progress=f"lesson13 tbn-accumulate {way}")
+
     def particles(self):
         # --dt 0.1 (the longest step the simulation takes) fills the fountain 6x faster than 1/60:
         # at most 16 ms worth of rate spawns a frame, so rate 1.25 N gives 0.02 N a step, and a 5 s
@@ -564,7 +576,7 @@ def main():
     ap.add_argument("--lightmap-size", type=int, default=1024)
     ap.add_argument("--lightmap-samples", type=lambda s: [int(v) for v in s.split(",")],
                     default=[4, 8, 16, 32, 64, 128, 256])
-    ap.add_argument("--only", default="shadow,truth,msaa,texfilter,dds,particles,effects,lightmap",
+    ap.add_argument("--only", default="shadow,truth,msaa,texfilter,dds,tbn,particles,effects,lightmap",
                     help="comma-separated knobs to sweep")
     a = ap.parse_args()
 
@@ -575,8 +587,8 @@ def main():
         sys.exit(f"sweep: --size expects WxH, got {a.size!r}")
     knobs = a.only.split(",")
     for knob in knobs:
-        if knob not in ("shadow", "truth", "msaa", "texfilter", "dds", "particles", "effects", "lightmap"):
-            sys.exit(f"sweep: unknown knob {knob!r} (shadow, truth, msaa, texfilter, dds, particles, effects, lightmap)")
+        if knob not in ("shadow", "truth", "msaa", "texfilter", "dds", "tbn", "particles", "effects", "lightmap"):
+            sys.exit(f"sweep: unknown knob {knob!r} (shadow, truth, msaa, texfilter, dds, tbn, particles, effects, lightmap)")
     os.makedirs(a.out, exist_ok=True)
     t0 = time.monotonic()
     s = Sweep(a)
