@@ -191,12 +191,12 @@ TEST(WindowInput, OrbitExerciseTheWheelAndTheKeysDriveTheOrbitsKnobs) {
     WindowLesson lesson(s.x, lessonPath("tutorial06_keyboard_and_mouse"),
                         windowFlags(orbit + "--dt 0.005 --screenshot final.png"), s.dir);
     ASSERT_TRUE(lesson.waitFor("stats: frame 10:")) << lesson.log();
-    ASSERT_TRUE(lesson.xdotool("click 4"));  // one step up: in by 0.5
-    ASSERT_TRUE(lesson.waitFrames(3));
-    ASSERT_TRUE(lesson.xdotool("keydown Up"));
-    ASSERT_TRUE(lesson.waitFrames(5));
-    ASSERT_TRUE(lesson.xdotool("keyup Up"));
-    ASSERT_TRUE(lesson.waitFrames(3));
+    // One wheel step up (in by 0.5), then Up held for at least 5 frames; each followed by frames.
+    const std::pair<const char*, int> input[] = {{"click 4", 3}, {"keydown Up", 5}, {"keyup Up", 3}};
+    for (const auto& [command, frames] : input) {
+        ASSERT_TRUE(lesson.xdotool(command)) << command;
+        ASSERT_TRUE(lesson.waitFrames(frames)) << command;
+    }
     ASSERT_TRUE(lesson.xdotool("key Escape"));
     ASSERT_EQ(lesson.waitExit(), 0) << lesson.log();
     const std::string radius = lastSetValue(lesson.log(), "orbit-radius");
