@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "common/framework/gldebug.hpp"
+#include "light_maps.hpp"
 
 std::string PointShadowMap::make(int faceSize) {
     destroy();
@@ -45,4 +46,58 @@ glm::mat4 PointShadowMap::faceViewProjection(glm::vec3 lamp, int i) {
     static const glm::vec3 up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
     return glm::perspective(glm::radians(90.0f), 1.0f, kNear, kFar) *
            glm::lookAt(lamp, lamp + forward[i], up[i]);
+}
+
+namespace {
+
+// --light point behind the lesson's seam: the cube's six faces are its six maps.
+class PointLightMaps : public LightMaps {
+public:
+    using LightMaps::LightMaps;
+    ~PointLightMaps() override { map.destroy(); }
+    ogl::Defines depthDefines() const override { return {{"DISTANCE", 1}}; }
+    std::string lookup(const std::string& filter) const override { return filter == "esm" ? "pcf" : filter; }
+    ogl::Defines quadDefines() const override { return {{"LAYERED", 2}}; }
+    int views() const override { return 6; }
+    void setUniforms(GLuint programID) const override {
+        LightMaps::setUniforms(programID);
+        const glm::vec3 lamp = app.knobVec3("lamp-pos");
+        glUniform3f(glGetUniformLocation(programID, "LightPosition_worldspace"), lamp.x, lamp.y, lamp.z);
+        glUniform1i(glGetUniformLocation(programID, "shadowCube"), 1);
+    }
+
+protected:
+    std::string makeMaps(int shadowSize) override {
+        // Its cube map is read across its faces' seams (GL 3.2 core; no other texture of this
+        // lesson is a cube map).
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+        return map.make(shadowSize);
+    }
+    int targets() const override { return 6; }  // six faces, six passes
+    void bindTarget(int i) override { map.bindFace(i); }
+    glm::mat4 viewProjection(int i) const override {
+        return PointShadowMap::faceViewProjection(app.knobVec3("lamp-pos"), i);
+    }
+    void depthUniforms(GLuint depthProgramID) const override { lampUniforms(depthProgramID); }
+    void bindMaps(GLuint programID, const glm::mat4& /*biasMatrix*/) override {
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, map.cube);
+        glUniform1f(glGetUniformLocation(programID, "BiasScale"), 1.0f);
+        lampUniforms(programID);
+    }
+    GLuint mapTexture() const override { return 0; }  // no ESM: --filter esm takes pcf
+
+private:
+    void lampUniforms(GLuint programID) const {
+        const glm::vec3 lamp = app.knobVec3("lamp-pos");
+        glUniform3f(glGetUniformLocation(programID, "LampPosition"), lamp.x, lamp.y, lamp.z);
+        glUniform1f(glGetUniformLocation(programID, "LampFar"), PointShadowMap::kFar);
+    }
+    PointShadowMap map;
+};
+
+}  // namespace
+
+std::unique_ptr<LightMaps> makePointLightMaps(ogl::App& app, const Scene& room, const Light& light) {
+    return std::make_unique<PointLightMaps>(app, room, light);
 }

@@ -1,0 +1,135 @@
+// The seam between lesson 16 and its going further. The text draws one depth map, from one
+// light, of a room that stands still (ShadowMap, in tutorial16.cpp). The going further draws
+// other maps in its place: a point light's cube map (point_light.cpp), several lights' maps and
+// boxes fitted to the view, one or a cascade of them (layered_maps.cpp); it filters them (ESM,
+// esm.cpp), draws a field 1 km wide instead of the room, and adds a caster that moves
+// (moving_box.cpp). main() knows none of that: it calls a LightMaps at fixed places —
+//   when the knobs that pick or size the maps change: a new one (makeGoingFurtherMaps, else the
+//   text's), and make();
+//   each frame: update() (what its own knobs rebuild), stale() (must the maps be drawn again?),
+//   in the depth pass drawCasters(), after it prefilter(), in the scene pass bind() and
+//   drawMovingCaster(), in the debug view quadDefines() and views();
+//   when it builds the scene's program: addDefines() and setUniforms().
+#pragma once
+#include <GL/glew.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/framework/app.hpp"
+#include "common/shader.hpp"
+#include "esm.hpp"
+#include "moving_box.hpp"
+#include "scene.hpp"
+
+// The text's light: towards the directional light, and the spot light's place and planes.
+struct Light {
+    glm::vec3 lightInvDir, lightPos;
+    float spotNear, spotFar;
+};
+
+// main's depth pass: draws the room into the map bound now, seen through one box of light.
+using DrawCasters = std::function<void(const glm::mat4& depthMVP)>;
+
+class LightMaps {
+public:
+    // Reads the knobs that shape the maps, which stay as they are for its life.
+    LightMaps(ogl::App& app, const Scene& room, const Light& light);
+    virtual ~LightMaps();
+    LightMaps(const LightMaps&) = delete;
+    LightMaps& operator=(const LightMaps&) = delete;
+
+    // Whether a knob that picks the maps or sizes them changed (the first frame too): then main
+    // makes new ones.
+    static bool knobsChanged(const ogl::App& app);
+    // The maps, shadowSize texels a side (with --shadows on): "" or why not.
+    std::string make(int shadowSize);
+    // Each frame, before the passes: what its own knobs rebuild; "" or why it failed.
+    std::string update();
+    // Whether the maps no longer hold what the light sees (besides the text's reasons: main's).
+    bool stale(bool cameraMoved) const;
+    // The depth pass, with depthProgramID in use: each map (face, layer) bound and cleared, the
+    // casters drawn into it through its box; the camera's view for the boxes that follow it.
+    void drawCasters(GLuint depthProgramID, const glm::mat4& ViewMatrix, const DrawCasters& drawRoom);
+    // After the depth pass: what a technique makes of the maps before they are read (ESM's blur,
+    // in pass esm_filter), through the full-screen quad. false when its program does not build.
+    bool prefilter(GLuint quad_vertexbuffer);
+    // The scene pass, with programID in use: the maps on unit 1 (and 2) and what reads them.
+    void bind(GLuint programID, const glm::mat4& biasMatrix);
+    // The moving caster, drawn by the scene's program as the room is (attributes 0-2 enabled).
+    void drawMovingCaster(GLuint programID, const glm::mat4& ViewProjection, const glm::mat4& depthBiasMVP);
+
+    // The scene's program: the knobs (besides the text's) that pick it changed; the defines its
+    // maps and lights need; their uniforms once it is built.
+    bool programChanged() const;
+    void addDefines(ogl::Defines& defines) const;
+    virtual void setUniforms(GLuint programID) const;
+    // The depth pass's defines; the lookup the shader makes for --filter (point lights: no ESM).
+    virtual ogl::Defines depthDefines() const { return {{"DISTANCE", 0}}; }
+    virtual std::string lookup(const std::string& filter) const { return filter; }
+    // The debug view: the quad's defines, and how many maps it shows side by side.
+    virtual ogl::Defines quadDefines() const { return {{"LAYERED", 0}}; }
+    virtual int views() const { return 1; }
+
+    // The text's one box of light, which the scene pass's DepthBiasMVP is made from (identity for
+    // the maps whose boxes the shader holds itself).
+    glm::mat4 depthMVP{1.0f};
+
+protected:
+    virtual std::string makeMaps(int shadowSize) = 0;
+    virtual void follow() {}  // its own knobs, each frame
+    virtual void beforeDrawing(const glm::mat4& /*ViewMatrix*/) {}
+    virtual int targets() const { return 1; }
+    virtual void bindTarget(int i) = 0;
+    virtual glm::mat4 viewProjection(int i) const = 0;
+    virtual void depthUniforms(GLuint /*depthProgramID*/) const {}
+    virtual void bindMaps(GLuint programID, const glm::mat4& biasMatrix) = 0;
+    // The depth texture ESM filters: a 2D texture, or the layers of an array.
+    virtual GLuint mapTexture() const = 0;
+    virtual bool layered() const { return false; }
+
+    // New this frame: made (or not, --shadows off) since the knobs that shape it changed.
+    bool fresh() const { return app.frameIndex() == madeAt; }
+    // Whether fixed boxes of light must be set again: new maps, or another scene.
+    bool boxesChanged() const { return fresh() || app.changed("scene"); }
+    // The text's box holding the room; on the field, a box grown to hold all of it.
+    LightBox fixedBox(glm::vec3 towardLight) const;
+    // On the field, the text's box (depthMVP, and 30 m / its depth range) grown to hold all of it.
+    void fitScene(glm::mat4& textDepthMVP, float& biasScale) const;
+
+    ogl::App& app;
+    const Scene& room;
+    const Light light;
+    // The knobs that shape the maps, as they were when these were picked.
+    bool simple, shadows, spot, point, fitted, field;
+    int cascades, lightCount;
+    std::vector<glm::vec3> lightDirs;  // towards each light: the text's, then turned about y
+    int size = 0;                      // texels a side, once made
+
+private:
+    int madeAt;
+    bool moving = false, exponential = false;
+    glm::mat4 boxModelMatrix{1.0f};
+    MovingBox box;
+    ExponentialShadowMap esm;
+    ogl::ShaderVariants esmFilters{"Passthrough.vertexshader", "ESMFilter.fragmentshader"};
+};
+
+// The going further's maps when the knobs ask for them (--light point; --lights, --light-frustum
+// fit or --cascades with the directional light, full variant); nullptr for the text's one map.
+std::unique_ptr<LightMaps> makeGoingFurtherMaps(ogl::App& app, const Scene& room, const Light& light);
+std::unique_ptr<LightMaps> makePointLightMaps(ogl::App& app, const Scene& room, const Light& light);
+std::unique_ptr<LightMaps> makeLayeredMaps(ogl::App& app, const Scene& room, const Light& light);
+
+// The scene: the text's room, or with --scene field the going further's field, loaded on the
+// first frame and when --scene changes, with the camera's far plane to match. false after
+// app.fail.
+bool updateScene(ogl::App& app, Scene& room);
+
+// The lesson's knobs with the going further's put in after the text's knobs they extend (--filter
+// esm's exponent, --light point's lamp, the rest after --shadow-update), in --help's order.
+std::vector<ogl::Knob> withGoingFurtherKnobs(std::vector<ogl::Knob> knobs);
