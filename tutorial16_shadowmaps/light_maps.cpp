@@ -33,35 +33,43 @@ bool LightMaps::knobsChanged(const ogl::App& app) {
     return app.changed({"shadows", "shadow-size", "light-frustum", "cascades", "variant", "light", "lights"});
 }
 
-std::string LightMaps::make(int shadowSize) {
-    size = shadowSize;
-    return makeMaps(shadowSize);
-}
-
-std::string LightMaps::update() {
+bool LightMaps::update() {
+    if (fresh() && shadows) {
+        size = int(app.knobNumber("shadow-size"));
+        const std::string error = makeMaps(size);
+        if (!error.empty()) {
+            app.fail(error);
+            return false;
+        }
+    }
     moving = app.knob("moving") == "on";
     if (moving && !box.made()) box.make();
     boxModelMatrix = MovingBox::modelMatrix(app.time());
     exponential = shadows && !simple && !point && app.knob("filter") == "esm";
     if (fresh() || app.changed("filter")) {  // the exponential maps, a layer per depth map
         esm.destroy();
-        std::string error = exponential ? esm.make(targets(), size) : "";
-        if (!error.empty()) return error;
+        const std::string error = exponential ? esm.make(targets(), size) : "";
+        if (!error.empty()) {
+            app.fail(error);
+            return false;
+        }
     }
     follow();
-    return "";
+    return true;
 }
 
 // The map holds the casters as the light sees them: besides the text's reasons (main's), it is
 // drawn again when it is new, something moves, the scene changes, fitted boxes follow the camera
 // (a fixed light box does not care where the camera is), the lamp moves or ESM's maps change.
-bool LightMaps::stale(bool cameraMoved) const {
+bool LightMaps::stale(const glm::mat4& ViewMatrix, const glm::mat4& ProjectionMatrix) {
+    const bool cameraMoved = ViewMatrix != lastView || ProjectionMatrix != lastProjection;
+    lastView = ViewMatrix, lastProjection = ProjectionMatrix;
     return fresh() || moving || app.changed({"moving", "scene"}) || (fitted && cameraMoved) ||
            (point && app.changed("lamp-pos")) || (exponential && app.changed({"filter", "esm-exponent"}));
 }
 
-void LightMaps::drawCasters(GLuint depthProgramID, const glm::mat4& ViewMatrix, const DrawCasters& drawRoom) {
-    beforeDrawing(ViewMatrix);
+void LightMaps::drawCasters(GLuint depthProgramID, const DrawCasters& drawRoom) {
+    beforeDrawing(lastView);
     GLint depthMatrixID = glGetUniformLocation(depthProgramID, "depthMVP");
     GLint depthModelID = glGetUniformLocation(depthProgramID, "depthM");  // the cube's only
     depthUniforms(depthProgramID);
@@ -91,6 +99,7 @@ bool LightMaps::prefilter(GLuint quad_vertexbuffer) {
     for (int i = 0; i < esm.layers && filtered; ++i)
         filtered = esm.filter(esmFilters, quad_vertexbuffer, mapTexture(), layered(), i, exponent,
                               spot ? light.spotNear : 0.0f, spot ? light.spotFar : 0.0f);
+    if (!filtered) app.fail("cannot build the shader program");
     return filtered;
 }
 

@@ -5,8 +5,9 @@
 // esm.cpp), draws a field 1 km wide instead of the room, and adds a caster that moves
 // (moving_box.cpp). main() knows none of that: it calls a LightMaps at fixed places —
 //   when the knobs that pick or size the maps change: a new one (makeGoingFurtherMaps, else the
-//   text's), and make();
-//   each frame: update() (what its own knobs rebuild), stale() (must the maps be drawn again?),
+//   text's);
+//   each frame: update() (its maps when new, what its own knobs rebuild), stale() (must the maps
+//   be drawn again?),
 //   in the depth pass drawCasters(), after it prefilter(), in the scene pass bind() and
 //   drawMovingCaster(), in the debug view quadDefines() and views();
 //   when it builds the scene's program: addDefines() and setUniforms().
@@ -46,17 +47,17 @@ public:
     // Whether a knob that picks the maps or sizes them changed (the first frame too): then main
     // makes new ones.
     static bool knobsChanged(const ogl::App& app);
-    // The maps, shadowSize texels a side (with --shadows on): "" or why not.
-    std::string make(int shadowSize);
-    // Each frame, before the passes: what its own knobs rebuild; "" or why it failed.
-    std::string update();
-    // Whether the maps no longer hold what the light sees (besides the text's reasons: main's).
-    bool stale(bool cameraMoved) const;
+    // Each frame, before the passes: the maps when they are new (with --shadows on, --shadow-size
+    // texels a side), then what its own knobs rebuild. false after app.fail.
+    bool update();
+    // Whether the maps no longer hold what the light sees, besides the text's reasons (main's):
+    // call it every frame, with the camera (the boxes fitted to the view follow it).
+    bool stale(const glm::mat4& ViewMatrix, const glm::mat4& ProjectionMatrix);
     // The depth pass, with depthProgramID in use: each map (face, layer) bound and cleared, the
-    // casters drawn into it through its box; the camera's view for the boxes that follow it.
-    void drawCasters(GLuint depthProgramID, const glm::mat4& ViewMatrix, const DrawCasters& drawRoom);
+    // casters drawn into it through its box.
+    void drawCasters(GLuint depthProgramID, const DrawCasters& drawRoom);
     // After the depth pass: what a technique makes of the maps before they are read (ESM's blur,
-    // in pass esm_filter), through the full-screen quad. false when its program does not build.
+    // in pass esm_filter), through the full-screen quad. false after app.fail.
     bool prefilter(GLuint quad_vertexbuffer);
     // The scene pass, with programID in use: the maps on unit 1 (and 2) and what reads them.
     void bind(GLuint programID, const glm::mat4& biasMatrix);
@@ -114,6 +115,7 @@ private:
     int madeAt;
     bool moving = false, exponential = false;
     glm::mat4 boxModelMatrix{1.0f};
+    glm::mat4 lastView{0.0f}, lastProjection{0.0f};  // the camera's, last frame
     MovingBox box;
     ExponentialShadowMap esm;
     ogl::ShaderVariants esmFilters{"Passthrough.vertexshader", "ESMFilter.fragmentshader"};

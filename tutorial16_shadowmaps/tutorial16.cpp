@@ -127,38 +127,11 @@ static std::vector<ogl::Knob> lessonKnobs() {
          ogl::textureFilterKnob()});
 }
 
-int main(int argc, char** argv) {
-    ogl::App app(argc, argv, "Tutorial 16 - Shadows", lessonKnobs());
-    if (!app.ok()) return app.exitCode();
-
-    glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glEnable(GL_CULL_FACE);
-
-    GLuint VertexArrayID;
-    glGenVertexArrays(1, &VertexArrayID);
-    glBindVertexArray(VertexArrayID);
-
-    // The scene's shaders are compiled for the knobs that pick their code (a filter, a bias, the
-    // light's kind): one program per setting, built when first asked for, picked again when the
-    // knobs change. The text branches on nothing; our first version took these as uniforms,
-    // which made llvmpipe 3x slower.
-    ogl::ShaderVariants depthShaders("DepthRTT.vertexshader", "DepthRTT.fragmentshader");
-    ogl::ShaderVariants fullShaders("ShadowMapping.vertexshader", "ShadowMapping.fragmentshader");
-    ogl::ShaderVariants simpleShaders("ShadowMapping_SimpleVersion.vertexshader",
-                                      "ShadowMapping_SimpleVersion.fragmentshader");
-    ogl::ShaderVariants quadShaders("Passthrough.vertexshader", "SimpleTexture.fragmentshader");
-
-    GLuint Texture = loadDDS("uvmap.DDS");
-    if (!Texture) return app.fail("cannot load the texture");
-    Scene room;  // loaded in the loop, for --scene
-
-    // Sampler objects say how the map is read, so one texture serves two readers. The text
-    // leaves out what sampler2DShadow needs: compare mode (the lookup compares the depth it is
-    // given with the texels' and returns the lit fraction), LEQUAL, and LINEAR filters for the
-    // hardware's 2x2 PCF (NEAREST for --filter hard: one texel, one comparison; set in the loop).
-    GLuint shadowSampler, plainSampler;
+// Sampler objects say how the map is read, so one texture serves two readers. The text
+// leaves out what sampler2DShadow needs: compare mode (the lookup compares the depth it is
+// given with the texels' and returns the lit fraction), LEQUAL, and LINEAR filters for the
+// hardware's 2x2 PCF (NEAREST for --filter hard: one texel, one comparison; set in the loop).
+static void makeSamplers(GLuint& shadowSampler, GLuint& plainSampler) {
     glGenSamplers(1, &shadowSampler);
     glSamplerParameteri(shadowSampler, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glSamplerParameteri(shadowSampler, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
@@ -171,6 +144,68 @@ int main(int argc, char** argv) {
         glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     }
+}
+
+static void filterShadowSampler(GLuint shadowSampler, const std::string& lookup) {
+    GLint filtering = lookup == "hard" ? GL_NEAREST : GL_LINEAR;
+    glSamplerParameteri(shadowSampler, GL_TEXTURE_MAG_FILTER, filtering);
+    glSamplerParameteri(shadowSampler, GL_TEXTURE_MIN_FILTER, filtering);
+}
+
+// The program of `shaders` for these defines; 0 after app.fail.
+static GLuint program(ogl::App& app, ogl::ShaderVariants& shaders, const ogl::Defines& defines) {
+    GLuint programID = shaders.get(defines);
+    if (!programID) app.fail("cannot build the shader program");
+    return programID;
+}
+
+// The scene's program for the knobs (see ShadowMapping.fragmentshader), its light's uniforms set.
+// The text branches on nothing; our first version took these as uniforms, which made llvmpipe
+// 3x slower.
+static GLuint sceneProgram(ogl::App& app, const LightMaps& lightMaps, ogl::ShaderVariants& shaders,
+                           const std::string& lookup) {
+    const std::string bias = app.knob("bias");
+    ogl::Defines defines = {{"SHADOWS", app.knob("shadows") == "on"}, {"SPOT_LIGHT", app.knob("light") == "spot"}};
+    if (app.knob("variant") != "simple") {
+        const int filterIndex = int(std::find(kFilters.begin(), kFilters.end(), lookup) - kFilters.begin());
+        defines.push_back({"FILTER", filterIndex});
+        defines.push_back({"BIAS", bias == "slope" ? 2 : bias == "fixed" ? 1 : 0});
+        defines.push_back({"EARLY_BAIL", app.knobOn("early-bail")});
+        lightMaps.addDefines(defines);
+    }
+    GLuint programID = program(app, shaders, defines);
+    if (!programID) return 0;
+    glUseProgram(programID);
+    glUniform1i(glGetUniformLocation(programID, "myTextureSampler"), 0);
+    lightMaps.setUniforms(programID);  // the light's: towards it, its place, colour and power
+    return programID;
+}
+
+int main(int argc, char** argv) {
+    ogl::App app(argc, argv, "Tutorial 16 - Shadows", lessonKnobs());
+    if (!app.ok()) return app.exitCode();
+    glClearColor(0.0f, 0.0f, 0.4f, 0.0f);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    GLuint VertexArrayID;
+    glGenVertexArrays(1, &VertexArrayID);
+    glBindVertexArray(VertexArrayID);
+
+    // The shaders are compiled for the knobs that pick their code (a filter, a bias, the light's
+    // kind): one program per setting, built when first asked for (see sceneProgram).
+    ogl::ShaderVariants depthShaders("DepthRTT.vertexshader", "DepthRTT.fragmentshader");
+    ogl::ShaderVariants fullShaders("ShadowMapping.vertexshader", "ShadowMapping.fragmentshader");
+    ogl::ShaderVariants simpleShaders("ShadowMapping_SimpleVersion.vertexshader",
+                                      "ShadowMapping_SimpleVersion.fragmentshader");
+    ogl::ShaderVariants quadShaders("Passthrough.vertexshader", "SimpleTexture.fragmentshader");
+
+    GLuint Texture = loadDDS("uvmap.DDS");
+    if (!Texture) return app.fail("cannot load the texture");
+    Scene room;  // loaded in the loop, for --scene
+
+    GLuint shadowSampler, plainSampler;  // how the map is read: compared (PCF), or its raw depths
+    makeSamplers(shadowSampler, plainSampler);
 
     glm::vec3 lightInvDir = glm::vec3(0.5f, 2, 2);  // towards the light
     glm::vec3 lightPos(5, 20, 20);                   // the spot light's, and its frustum's planes
@@ -193,104 +228,64 @@ int main(int argc, char** argv) {
     glBufferData(GL_ARRAY_BUFFER, sizeof(g_quad_vertex_buffer_data), g_quad_vertex_buffer_data, GL_STATIC_DRAW);
 
     std::unique_ptr<LightMaps> lightMaps;  // the text's ShadowMap, or the going further's
-    GLuint programID = 0, MatrixID = 0, ViewMatrixID = 0, ModelMatrixID = 0, DepthBiasID = 0;
-    GLint TextureID = -1, ShadowMapID = -1;
-    glm::mat4 lastView(0.0f), lastProjection(0.0f);
+    GLuint programID = 0, MatrixID = 0, ViewMatrixID = 0, ModelMatrixID = 0, DepthBiasID = 0, ShadowMapID = 0;
     while (app.frame()) {
         const bool simple = app.knob("variant") == "simple";
         const bool shadows = app.knob("shadows") == "on";
-        const bool spot = app.knob("light") == "spot";
         if (app.changed("texture-filter") && !ogl::setTextureFilter(app, Texture)) break;
 
         // What the knobs rebuild, when they change (the first frame too): the scene, the maps
         // (the going further's when the knobs ask for them, else the text's), what they follow.
         if (!updateScene(app, room)) break;
-        std::string error;
         if (LightMaps::knobsChanged(app)) {
             lightMaps.reset();
             lightMaps = makeGoingFurtherMaps(app, room, light);
             if (!lightMaps) lightMaps = std::make_unique<ShadowMap>(app, room, light);
-            if (shadows) error = lightMaps->make(int(app.knobNumber("shadow-size")));
         }
-        if (error.empty()) error = lightMaps->update();
-        if (!error.empty()) {
-            app.fail(error);
-            break;
-        }
+        if (!lightMaps->update()) break;  // made when new, with --shadows on
         const std::string lookup = lightMaps->lookup(app.knob("filter"));
 
-        // The camera, before the depth pass: fitted boxes follow it.
         computeMatricesFromInputs();
         glm::mat4 ProjectionMatrix = getProjectionMatrix();
         glm::mat4 ViewMatrix = getViewMatrix();
-        const bool cameraMoved = ViewMatrix != lastView || ProjectionMatrix != lastProjection;
-        lastView = ViewMatrix, lastProjection = ProjectionMatrix;
-        if (app.changed({"filter", "light"})) {
-            GLint filtering = lookup == "hard" ? GL_NEAREST : GL_LINEAR;
-            glSamplerParameteri(shadowSampler, GL_TEXTURE_MAG_FILTER, filtering);
-            glSamplerParameteri(shadowSampler, GL_TEXTURE_MIN_FILTER, filtering);
-        }
+        if (app.changed({"filter", "light"})) filterShadowSampler(shadowSampler, lookup);
         if (app.changed({"variant", "shadows", "light", "filter", "bias", "early-bail"}) ||
             lightMaps->programChanged()) {
-            // The program for these settings (see ShadowMapping.fragmentshader), with its uniforms.
-            const std::string bias = app.knob("bias");
-            ogl::Defines defines = {{"SHADOWS", shadows}, {"SPOT_LIGHT", spot}};
-            if (!simple) {
-                const int filterIndex = int(std::find(kFilters.begin(), kFilters.end(), lookup) - kFilters.begin());
-                defines.push_back({"FILTER", filterIndex});
-                defines.push_back({"BIAS", bias == "slope" ? 2 : bias == "fixed" ? 1 : 0});
-                defines.push_back({"EARLY_BAIL", app.knobOn("early-bail")});
-                lightMaps->addDefines(defines);
-            }
-            programID = (simple ? simpleShaders : fullShaders).get(defines);
-            if (!programID) {
-                app.fail("cannot build the shader program");
-                break;
-            }
+            programID = sceneProgram(app, *lightMaps, simple ? simpleShaders : fullShaders, lookup);
+            if (!programID) break;
             MatrixID = glGetUniformLocation(programID, "MVP");
             ViewMatrixID = glGetUniformLocation(programID, "V");
             ModelMatrixID = glGetUniformLocation(programID, "M");
             DepthBiasID = glGetUniformLocation(programID, "DepthBiasMVP");
-            TextureID = glGetUniformLocation(programID, "myTextureSampler");
             ShadowMapID = glGetUniformLocation(programID, "shadowMap");
-            glUseProgram(programID);
-            lightMaps->setUniforms(programID);  // the light's: towards it, its place, colour and power
         }
 
         // The text draws the map every frame, but the room and the light stand still, so
         // on-change draws it when the faces it keeps change (--cull) or the maps say so.
-        const bool redrawMap = app.knob("shadow-update") == "every-frame" || app.changed("cull") ||
-                               lightMaps->stale(cameraMoved);
+        const bool redrawMap = lightMaps->stale(ViewMatrix, ProjectionMatrix) ||
+                               app.knob("shadow-update") == "every-frame" || app.changed("cull");
         if (shadows && redrawMap) {
-            {
-                auto pass = app.pass("shadow");
-                // --cull front: only the faces turned away from the light go into the map, a
-                // thick wall's depth from its lit side, so lit surfaces never compare with
-                // themselves. (The simple variant culls back faces, as the text's first try.)
-                glCullFace(simple || app.knob("cull") == "back" ? GL_BACK : GL_FRONT);
-                GLuint depthProgramID = depthShaders.get(lightMaps->depthDefines());
-                if (!depthProgramID) {
-                    app.fail("cannot build the shader program");
-                    break;
-                }
-                glUseProgram(depthProgramID);
-                GLint depthMatrixID = glGetUniformLocation(depthProgramID, "depthMVP");
-                glEnableVertexAttribArray(0);
-                // Into each map (the text's one), everything that casts, through its box of light.
-                lightMaps->drawCasters(depthProgramID, ViewMatrix, [&](const glm::mat4& depthMVP) {
-                    glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &depthMVP[0][0]);
-                    glBindBuffer(GL_ARRAY_BUFFER, room.vertexbuffer);
-                    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-                    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, room.elementbuffer);
-                    glDrawElements(GL_TRIANGLES, room.indexCount, room.indexType, (void*)0);
-                });
-                glDisableVertexAttribArray(0);
-            }
-            if (!lightMaps->prefilter(quad_vertexbuffer)) {
-                app.fail("cannot build the shader program");
-                break;
-            }
+            auto pass = app.pass("shadow");
+            // --cull front: only the faces turned away from the light go into the map, a thick
+            // wall's depth from its lit side, so lit surfaces never compare with themselves.
+            // (The simple variant culls back faces, as the text's first try.)
+            glCullFace(simple || app.knob("cull") == "back" ? GL_BACK : GL_FRONT);
+            GLuint depthProgramID = program(app, depthShaders, lightMaps->depthDefines());
+            if (!depthProgramID) break;
+            glUseProgram(depthProgramID);
+            GLint depthMatrixID = glGetUniformLocation(depthProgramID, "depthMVP");
+            glEnableVertexAttribArray(0);
+            // Into each map (the text's one), everything that casts, through its box of light.
+            lightMaps->drawCasters(depthProgramID, [&](const glm::mat4& depthMVP) {
+                glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &depthMVP[0][0]);
+                glBindBuffer(GL_ARRAY_BUFFER, room.vertexbuffer);
+                glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, room.elementbuffer);
+                glDrawElements(GL_TRIANGLES, room.indexCount, room.indexType, (void*)0);
+            });
+            glDisableVertexAttribArray(0);
         }
+        if (shadows && redrawMap && !lightMaps->prefilter(quad_vertexbuffer)) break;  // ESM's blur
         {
             auto pass = app.pass("scene");
             // Render to the screen: where the text binds framebuffer 0, with its viewport back.
@@ -299,7 +294,6 @@ int main(int argc, char** argv) {
             glCullFace(GL_BACK);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             glUseProgram(programID);
-
             glm::mat4 ModelMatrix = glm::mat4(1.0);
             glm::mat4 MVP = ProjectionMatrix * ViewMatrix * ModelMatrix;
             glm::mat4 depthBiasMVP = biasMatrix * lightMaps->depthMVP;
@@ -310,7 +304,6 @@ int main(int argc, char** argv) {
 
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, Texture);
-            glUniform1i(TextureID, 0);
             lightMaps->bind(programID, biasMatrix);  // the shadow map on unit 1 (the text's: ShadowMapID)
             glUniform1i(ShadowMapID, 1);
             glBindSampler(1, simple ? plainSampler : shadowSampler);  // read through the sampler it expects
@@ -335,11 +328,8 @@ int main(int argc, char** argv) {
             auto pass = app.pass("debug");
             // The map in the bottom-left corner, over the scene (no depth test), through the
             // sampler without compare mode; several maps side by side, the first first.
-            GLuint quad_programID = quadShaders.get(lightMaps->quadDefines());
-            if (!quad_programID) {
-                app.fail("cannot build the shader program");
-                break;
-            }
+            GLuint quad_programID = program(app, quadShaders, lightMaps->quadDefines());
+            if (!quad_programID) break;
             glUseProgram(quad_programID);
             glUniform1i(glGetUniformLocation(quad_programID, "depthTexture"), 1);
             glDisable(GL_DEPTH_TEST);
@@ -360,13 +350,11 @@ int main(int argc, char** argv) {
     }
 
     lightMaps.reset();
-    glDeleteSamplers(1, &shadowSampler);
-    glDeleteSamplers(1, &plainSampler);
+    for (GLuint sampler : {shadowSampler, plainSampler}) glDeleteSamplers(1, &sampler);
     glDeleteBuffers(1, &quad_vertexbuffer);
     deleteScene(room);
     for (ogl::ShaderVariants* shaders : {&depthShaders, &fullShaders, &simpleShaders, &quadShaders}) shaders->deleteAll();
     glDeleteTextures(1, &Texture);
     glDeleteVertexArrays(1, &VertexArrayID);
-
     return app.exitCode();
 }
