@@ -11,9 +11,9 @@ namespace {
 class LayeredMaps : public LightMaps {
 public:
     using LightMaps::LightMaps;
-    ~LayeredMaps() override { maps.destroy(); }
+    ~LayeredMaps() override { array.destroy(); }
+    int maps() const override { return array.layers(); }  // light 0's cascade 0 first
     ogl::Defines quadDefines() const override { return {{"LAYERED", 1}}; }
-    int views() const override { return maps.layers(); }  // cascade 0 first
     void setUniforms(GLuint programID) const override {
         LightMaps::setUniforms(programID);
         glUniform1f(glGetUniformLocation(programID, "LightPower"), 1.0f / float(lightCount));  // upstream's: 1
@@ -28,44 +28,44 @@ public:
 
 protected:
     std::string makeMaps(int shadowSize) override {
-        return maps.make(fitted ? cascades : 1, lightCount, shadowSize);
+        return array.make(fitted ? cascades : 1, lightCount, shadowSize);
     }
     void follow() override {  // --lights without fitting: the text's fixed box each
-        if (maps.made() && !fitted && boxesChanged())
-            for (int i = 0; i < lightCount; ++i) maps.boxes[size_t(i)] = fixedBox(lightDirs[size_t(i)]);
+        if (array.made() && !fitted && boxesChanged())
+            for (int i = 0; i < lightCount; ++i) array.boxes[size_t(i)] = fixedBox(lightDirs[size_t(i)]);
     }
     // Each light's boxes, fitted to slices of the view.
     void beforeDrawing(const glm::mat4& ViewMatrix) override {
+        const float aspect = float(app.width()) / float(app.height());
         if (fitted)
-            maps.fit(ViewMatrix, glm::radians(ogl::controls().fieldOfView()), float(app.width()) / float(app.height()),
-                     ogl::controls().farPlane, room.bounds, lightDirs);
+            array.fit(ViewMatrix, glm::radians(ogl::controls().fieldOfView()), aspect, ogl::controls().farPlane,
+                      room.bounds, lightDirs);
     }
-    int targets() const override { return maps.layers(); }
-    void bindTarget(int i) override { maps.bindLayer(i); }
-    glm::mat4 viewProjection(int i) const override { return maps.boxes[size_t(i)].viewProjection; }
+    void bindTarget(int i) override { array.bindLayer(i); }
+    glm::mat4 viewProjection(int i) const override { return array.boxes[size_t(i)].viewProjection; }
     // Every layer's box, from world space, and where each cascade ends.
     void bindMaps(GLuint programID, const glm::mat4& biasMatrix) override {
         glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D_ARRAY, maps.depthTextures);
+        glBindTexture(GL_TEXTURE_2D_ARRAY, array.depthTextures);
         if (!shadows) return;  // the shader reads no map
         constexpr int kMaxLayers = CascadedShadowMap::kMaxCascades * CascadedShadowMap::kMaxLights;
         glm::mat4 depthBiasVP[kMaxLayers];
         float cascadeFar[kMaxLayers], biasScales[kMaxLayers];
-        for (int i = 0; i < maps.layers(); ++i) {
-            const LightBox& b = maps.boxes[size_t(i)];
+        for (int i = 0; i < array.layers(); ++i) {
+            const LightBox& b = array.boxes[size_t(i)];
             depthBiasVP[i] = biasMatrix * b.viewProjection;
             cascadeFar[i] = b.splitFar, biasScales[i] = 30.0f / b.depthRange;
         }
-        glUniformMatrix4fv(glGetUniformLocation(programID, "DepthBiasVP"), maps.layers(), GL_FALSE,
+        glUniformMatrix4fv(glGetUniformLocation(programID, "DepthBiasVP"), array.layers(), GL_FALSE,
                            &depthBiasVP[0][0][0]);
-        glUniform1fv(glGetUniformLocation(programID, "CascadeFar"), maps.count, cascadeFar);
-        glUniform1fv(glGetUniformLocation(programID, "BiasScale"), maps.layers(), biasScales);
+        glUniform1fv(glGetUniformLocation(programID, "CascadeFar"), array.count, cascadeFar);
+        glUniform1fv(glGetUniformLocation(programID, "BiasScale"), array.layers(), biasScales);
     }
-    GLuint mapTexture() const override { return maps.depthTextures; }
+    GLuint mapTexture() const override { return array.depthTextures; }
     bool layered() const override { return true; }
 
 private:
-    CascadedShadowMap maps;
+    CascadedShadowMap array;  // a layer per map
 };
 
 }  // namespace

@@ -6,17 +6,20 @@
 
 #include "common/controls.hpp"
 
-LightMaps::LightMaps(ogl::App& app, const Scene& room, const Light& light)
-    : app(app), room(room), light(light), madeAt(app.frameIndex()) {
+MapsShape::MapsShape(const ogl::App& app) {
     simple = app.knob("variant") == "simple";
     shadows = app.knob("shadows") == "on";
     spot = app.knob("light") == "spot";
     point = !simple && app.knob("light") == "point";  // the simple variant keeps the box
     cascades = int(app.knobNumber("cascades"));
-    // Fitted boxes (one, or a cascade of them) for the directional light in the full variant;
-    // the spot light keeps its frustum and the simple variant the text's box.
+    // Fitted boxes for the directional light in the full variant; the spot light keeps its
+    // frustum and the simple variant the text's box.
     fitted = !simple && !spot && !point && (app.knob("light-frustum") == "fit" || cascades > 1);
     lightCount = simple || spot || point ? 1 : int(app.knobNumber("lights"));
+}
+
+LightMaps::LightMaps(ogl::App& app, const Scene& room, const Light& light)
+    : MapsShape(app), app(app), room(room), light(light), madeAt(app.frameIndex()) {
     for (int i = 0; i < lightCount; ++i) {
         glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f * float(i)), glm::vec3(0, 1, 0));
         lightDirs.push_back(glm::vec3(turn * glm::vec4(light.lightInvDir, 0.0f)));
@@ -48,7 +51,7 @@ bool LightMaps::update() {
     exponential = shadows && !simple && !point && app.knob("filter") == "esm";
     if (fresh() || app.changed("filter")) {  // the exponential maps, a layer per depth map
         esm.destroy();
-        const std::string error = exponential ? esm.make(targets(), size) : "";
+        const std::string error = exponential ? esm.make(maps(), size) : "";
         if (!error.empty()) {
             app.fail(error);
             return false;
@@ -74,7 +77,7 @@ void LightMaps::drawCasters(GLuint depthProgramID, const DrawCasters& drawRoom) 
     GLint depthModelID = glGetUniformLocation(depthProgramID, "depthM");  // the cube's only
     depthUniforms(depthProgramID);
     const glm::mat4 identity(1.0f);
-    for (int i = 0; i < targets(); ++i) {
+    for (int i = 0; i < maps(); ++i) {
         bindTarget(i);
         glClear(GL_DEPTH_BUFFER_BIT);
         const glm::mat4 depthVP = viewProjection(i);
@@ -135,7 +138,7 @@ bool LightMaps::programChanged() const {
 
 void LightMaps::addDefines(ogl::Defines& defines) const {
     // POINT_LIGHT beside SPOT_LIGHT, where the shaders' messages have always listed it.
-    auto spotLight = std::find_if(defines.begin(), defines.end(), [](const auto& d) { return d.first == "SPOT_LIGHT"; });
+    auto spotLight = std::find_if(defines.begin(), defines.end(), [](auto& d) { return d.first == "SPOT_LIGHT"; });
     defines.insert(spotLight + 1, {"POINT_LIGHT", point});
     defines.push_back({"CASCADES", shadows && (fitted || lightCount > 1) ? (fitted ? cascades : 1) : 0});
     defines.push_back({"LIGHTS", lightCount});
@@ -168,11 +171,10 @@ void LightMaps::fitScene(glm::mat4& textDepthMVP, float& biasScale) const {
 }
 
 std::unique_ptr<LightMaps> makeGoingFurtherMaps(ogl::App& app, const Scene& room, const Light& light) {
-    if (app.knob("variant") == "simple") return nullptr;
-    if (app.knob("light") == "point") return makePointLightMaps(app, room, light);
-    const bool directional = app.knob("light") == "directional";
-    const bool fitted = directional && (app.knob("light-frustum") == "fit" || app.knobNumber("cascades") > 1);
-    if (fitted || (directional && app.knobNumber("lights") > 1)) return makeLayeredMaps(app, room, light);
+    const MapsShape shape(app);
+    if (shape.point) return makePointLightMaps(app, room, light);
+    // Fitted maps and several lights' maps are layers of one texture array.
+    if (shape.fitted || shape.lightCount > 1) return makeLayeredMaps(app, room, light);
     return nullptr;
 }
 
@@ -189,40 +191,40 @@ bool updateScene(ogl::App& app, Scene& room) {
 }
 
 std::vector<ogl::Knob> withGoingFurtherKnobs(std::vector<ogl::Knob> textKnobs) {
+    // Each text knob's name, and the going further's knobs that follow it.
+    const std::vector<std::pair<std::string, std::vector<ogl::Knob>>> goingFurther = {
+        {"filter",
+         {ogl::Knob::number("esm-exponent", 80, "--filter esm's c: larger is sharper and bleeds less light "
+                                                "near contacts (at most 88: exp(88 d) must fit a float)",
+                            5, 88)}},
+        {"light", {ogl::Knob::vec3("lamp-pos", "0,0,-2", "where --light point's lamp is")}},
+        {"shadow-update",
+         {ogl::Knob::choice("moving", "off", "on: a box flies over the room and casts a shadow (the map is "
+                                             "then drawn every frame)",
+                            {"off", "on"}),
+          ogl::Knob::choice("scene", "room",
+                            "room: the lesson's; field: a ground 1 km wide with poles, boxes and towers "
+                            "from 3 m to 450 m away (its fixed light box holds all of it)", {"room", "field"}),
+          ogl::Knob::choice("light-frustum", "fixed",
+                            "fixed: one box of light that holds the whole scene, as the text; fit: a box "
+                            "fitted to what the camera sees, each frame (directional light, full variant)",
+                            {"fixed", "fit"}),
+          ogl::Knob::integer("cascades", 1, "2..4: that many fitted boxes, near ones small, far ones large "
+                                            "(directional light, full variant, whatever --light-frustum)",
+                             1, CascadedShadowMap::kMaxCascades),
+          ogl::Knob::integer("lights", 1, "that many directional lights, each with its own map(s): "
+                                          "(0.5,2,2) turned about y by 90 degrees for each next one, "
+                                          "warm, cool, green, pink, 1/N as bright each (full variant)",
+                             1, CascadedShadowMap::kMaxLights),
+          ogl::Knob::flag("show-cascades", "tint each cascade: red, green, blue, yellow (with fitted maps)"),
+          ogl::Knob::flag("show-visibility", "draw only the shadow test's visibility: white lit, 0.2 grey in "
+                                             "full shadow (full variant; for tools/shadowtruth)")}},
+    };
     std::vector<ogl::Knob> knobs;
-    for (ogl::Knob& knob : textKnobs) {
+    for (const ogl::Knob& knob : textKnobs) {
         knobs.push_back(knob);
-        if (knob.name == "filter")
-            knobs.push_back(ogl::Knob::number("esm-exponent", 80,
-                                              "--filter esm's c: larger is sharper and bleeds less light "
-                                              "near contacts (at most 88: exp(88 d) must fit a float)",
-                                              5, 88));
-        if (knob.name == "light") knobs.push_back(ogl::Knob::vec3("lamp-pos", "0,0,-2", "where --light point's lamp is"));
-        if (knob.name != "shadow-update") continue;
-        knobs.push_back(ogl::Knob::choice("moving", "off",
-                                          "on: a box flies over the room and casts a shadow (the map is "
-                                          "then drawn every frame)",
-                                          {"off", "on"}));
-        knobs.push_back(ogl::Knob::choice("scene", "room",
-                                          "room: the lesson's; field: a ground 1 km wide with poles, boxes and towers "
-                                          "from 3 m to 450 m away (its fixed light box holds all of it)",
-                                          {"room", "field"}));
-        knobs.push_back(ogl::Knob::choice("light-frustum", "fixed",
-                                          "fixed: one box of light that holds the whole scene, as the text; fit: a box "
-                                          "fitted to what the camera sees, each frame (directional light, full variant)",
-                                          {"fixed", "fit"}));
-        knobs.push_back(ogl::Knob::integer("cascades", 1,
-                                           "2..4: that many fitted boxes, near ones small, far ones large "
-                                           "(directional light, full variant, whatever --light-frustum)",
-                                           1, CascadedShadowMap::kMaxCascades));
-        knobs.push_back(ogl::Knob::integer("lights", 1,
-                                           "that many directional lights, each with its own map(s): "
-                                           "(0.5,2,2) turned about y by 90 degrees for each next one, "
-                                           "warm, cool, green, pink, 1/N as bright each (full variant)",
-                                           1, CascadedShadowMap::kMaxLights));
-        knobs.push_back(ogl::Knob::flag("show-cascades", "tint each cascade: red, green, blue, yellow (with fitted maps)"));
-        knobs.push_back(ogl::Knob::flag("show-visibility", "draw only the shadow test's visibility: white lit, 0.2 grey in "
-                                                           "full shadow (full variant; for tools/shadowtruth)"));
+        for (const auto& [after, added] : goingFurther)
+            if (knob.name == after) knobs.insert(knobs.end(), added.begin(), added.end());
     }
     return knobs;
 }

@@ -1,16 +1,17 @@
 // The seam between lesson 16 and its going further. The text draws one depth map, from one
 // light, of a room that stands still (ShadowMap, in tutorial16.cpp). The going further draws
-// other maps in its place: a point light's cube map (point_light.cpp), several lights' maps and
-// boxes fitted to the view, one or a cascade of them (layered_maps.cpp); it filters them (ESM,
-// esm.cpp), draws a field 1 km wide instead of the room, and adds a caster that moves
-// (moving_box.cpp). main() knows none of that: it calls a LightMaps at fixed places —
-//   when the knobs that pick or size the maps change: a new one (makeGoingFurtherMaps, else the
-//   text's);
-//   each frame: update() (its maps when new, what its own knobs rebuild), stale() (must the maps
-//   be drawn again?),
-//   in the depth pass drawCasters(), after it prefilter(), in the scene pass bind() and
-//   drawMovingCaster(), in the debug view quadDefines() and views();
-//   when it builds the scene's program: addDefines() and setUniforms().
+// other maps in its place, one implementation each: a point light's cube map (point_light.cpp);
+// several lights' maps and boxes fitted to the view, one or a cascade of them, as layers of one
+// array (layered_maps.cpp). What they share is here (light_maps.cpp): ESM's filter (esm.cpp), the
+// field 1 km wide that replaces the room, and a caster that moves (moving_box.cpp).
+// main() names none of it; it calls a LightMaps at fixed places:
+//   the knobs that pick or size the maps changed (knobsChanged): a new one, the going further's
+//     (makeGoingFurtherMaps) or else the text's;
+//   each frame, before the passes: update() (its maps when new, what its own knobs rebuild);
+//   the scene's program: programChanged(), addDefines(), setUniforms();
+//   whether to draw the maps: stale(); the depth pass: depthDefines(), drawCasters(); after it:
+//     prefilter(); the scene pass: depthMVP, bind(), drawMovingCaster(); the debug view:
+//     quadDefines(), maps().
 #pragma once
 #include <GL/glew.h>
 
@@ -36,9 +37,16 @@ struct Light {
 // main's depth pass: draws the room into the map bound now, seen through one box of light.
 using DrawCasters = std::function<void(const glm::mat4& depthMVP)>;
 
-class LightMaps {
+// The knobs that shape the maps, read when the maps are picked; they stay so for the maps' life.
+struct MapsShape {
+    explicit MapsShape(const ogl::App& app);
+    bool simple, shadows, spot, point;
+    bool fitted;  // boxes fitted to the view: one, or a cascade of them
+    int cascades, lightCount;
+};
+
+class LightMaps : protected MapsShape {
 public:
-    // Reads the knobs that shape the maps, which stay as they are for its life.
     LightMaps(ogl::App& app, const Scene& room, const Light& light);
     virtual ~LightMaps();
     LightMaps(const LightMaps&) = delete;
@@ -72,22 +80,26 @@ public:
     // The depth pass's defines; the lookup the shader makes for --filter (point lights: no ESM).
     virtual ogl::Defines depthDefines() const { return {{"DISTANCE", 0}}; }
     virtual std::string lookup(const std::string& filter) const { return filter; }
-    // The debug view: the quad's defines, and how many maps it shows side by side.
+    // How many maps it draws (faces, layers; the text's one), which the debug view shows side
+    // by side, through the quad's program for these defines.
+    virtual int maps() const { return 1; }
     virtual ogl::Defines quadDefines() const { return {{"LAYERED", 0}}; }
-    virtual int views() const { return 1; }
 
     // The text's one box of light, which the scene pass's DepthBiasMVP is made from (identity for
     // the maps whose boxes the shader holds itself).
     glm::mat4 depthMVP{1.0f};
 
 protected:
+    // What each implementation does, in the order the calls above use it: makes its maps ("" or
+    // why not); follows its own knobs each frame; before the depth pass, fits its boxes to the
+    // camera's view; with the depth program in use, sets what it needs; binds map i for drawing,
+    // whose box of light is viewProjection(i); in the scene pass, binds its maps on unit 1.
     virtual std::string makeMaps(int shadowSize) = 0;
-    virtual void follow() {}  // its own knobs, each frame
+    virtual void follow() {}
     virtual void beforeDrawing(const glm::mat4& /*ViewMatrix*/) {}
-    virtual int targets() const { return 1; }
+    virtual void depthUniforms(GLuint /*depthProgramID*/) const {}
     virtual void bindTarget(int i) = 0;
     virtual glm::mat4 viewProjection(int i) const = 0;
-    virtual void depthUniforms(GLuint /*depthProgramID*/) const {}
     virtual void bindMaps(GLuint programID, const glm::mat4& biasMatrix) = 0;
     // The depth texture ESM filters: a 2D texture, or the layers of an array.
     virtual GLuint mapTexture() const = 0;
@@ -105,9 +117,6 @@ protected:
     ogl::App& app;
     const Scene& room;
     const Light light;
-    // The knobs that shape the maps, as they were when these were picked.
-    bool simple, shadows, spot, point, fitted, field;
-    int cascades, lightCount;
     std::vector<glm::vec3> lightDirs;  // towards each light: the text's, then turned about y
     int size = 0;                      // texels a side, once made
 
@@ -115,7 +124,7 @@ private:
     int madeAt;
     bool moving = false, exponential = false;
     glm::mat4 boxModelMatrix{1.0f};
-    glm::mat4 lastView{0.0f}, lastProjection{0.0f};  // the camera's, last frame
+    glm::mat4 lastView{0.0f}, lastProjection{0.0f};  // the camera, as stale() last saw it
     MovingBox box;
     ExponentialShadowMap esm;
     ogl::ShaderVariants esmFilters{"Passthrough.vertexshader", "ESMFilter.fragmentshader"};

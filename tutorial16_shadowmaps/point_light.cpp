@@ -55,10 +55,10 @@ class PointLightMaps : public LightMaps {
 public:
     using LightMaps::LightMaps;
     ~PointLightMaps() override { map.destroy(); }
+    int maps() const override { return 6; }  // six faces, six passes
     ogl::Defines depthDefines() const override { return {{"DISTANCE", 1}}; }
     std::string lookup(const std::string& filter) const override { return filter == "esm" ? "pcf" : filter; }
     ogl::Defines quadDefines() const override { return {{"LAYERED", 2}}; }
-    int views() const override { return 6; }
     void setUniforms(GLuint programID) const override {
         LightMaps::setUniforms(programID);
         const glm::vec3 lamp = app.knobVec3("lamp-pos");
@@ -73,7 +73,6 @@ protected:
         glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
         return map.make(shadowSize);
     }
-    int targets() const override { return 6; }  // six faces, six passes
     void bindTarget(int i) override { map.bindFace(i); }
     glm::mat4 viewProjection(int i) const override {
         return PointShadowMap::faceViewProjection(app.knobVec3("lamp-pos"), i);

@@ -337,7 +337,7 @@ int main(int argc, char** argv) {
             glEnableVertexAttribArray(0);
             glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
             glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-            const int maps = lightMaps->views();
+            const int maps = lightMaps->maps();
             const int side = std::min(std::min(app.width(), app.height()) * 2 / 5, app.width() / maps);
             for (int i = 0; i < maps; ++i) {
                 glViewport(i * side, 0, side, side);
@@ -353,7 +353,8 @@ int main(int argc, char** argv) {
     for (GLuint sampler : {shadowSampler, plainSampler}) glDeleteSamplers(1, &sampler);
     glDeleteBuffers(1, &quad_vertexbuffer);
     deleteScene(room);
-    for (ogl::ShaderVariants* shaders : {&depthShaders, &fullShaders, &simpleShaders, &quadShaders}) shaders->deleteAll();
+    for (ogl::ShaderVariants* variants : {&depthShaders, &fullShaders, &simpleShaders, &quadShaders})
+        variants->deleteAll();
     glDeleteTextures(1, &Texture);
     glDeleteVertexArrays(1, &VertexArrayID);
     return app.exitCode();
