@@ -29,7 +29,6 @@ LightMaps::LightMaps(ogl::App& app, const Scene& room, const Light& light)
 LightMaps::~LightMaps() {
     esm.destroy();
     box.destroy();
-    esmFilters.deleteAll();
 }
 
 bool LightMaps::knobsChanged(const ogl::App& app) {
@@ -94,13 +93,13 @@ void LightMaps::drawCasters(GLuint depthProgramID, const DrawCasters& drawRoom) 
     }
 }
 
-bool LightMaps::prefilter(GLuint quad_vertexbuffer) {
+bool LightMaps::prefilter(GLuint quad_vertexbuffer, ogl::ShaderVariants& filterShaders) {
     if (!exponential) return true;
     auto pass = app.pass("esm_filter");
     const float exponent = float(app.knobNumber("esm-exponent"));
     bool filtered = true;
     for (int i = 0; i < esm.layers && filtered; ++i)
-        filtered = esm.filter(esmFilters, quad_vertexbuffer, mapTexture(), layered(), i, exponent,
+        filtered = esm.filter(filterShaders, quad_vertexbuffer, mapTexture(), layered(), i, exponent,
                               spot ? light.spotNear : 0.0f, spot ? light.spotFar : 0.0f);
     if (!filtered) app.fail("cannot build the shader program");
     return filtered;
@@ -164,10 +163,11 @@ LightBox LightMaps::fixedBox(glm::vec3 towardLight) const {
     return b;
 }
 
-void LightMaps::fitScene(glm::mat4& textDepthMVP, float& biasScale) const {
-    if (app.knob("scene") != "field") return;
+float LightMaps::fitScene(glm::mat4& depthMVP) const {
+    if (spot || point || app.knob("scene") != "field") return 1.0f;
     LightBox whole = fixedBox(light.lightInvDir);
-    textDepthMVP = whole.viewProjection, biasScale = 30.0f / whole.depthRange;
+    depthMVP = whole.viewProjection;
+    return 30.0f / whole.depthRange;
 }
 
 std::unique_ptr<LightMaps> makeGoingFurtherMaps(ogl::App& app, const Scene& room, const Light& light) {

@@ -8,9 +8,10 @@
 //   the knobs that pick or size the maps changed (knobsChanged): a new one, the going further's
 //     (makeGoingFurtherMaps) or else the text's;
 //   each frame, before the passes: update() (its maps when new, what its own knobs rebuild);
+//     lightChanged() and fitScene() for the text's box;
 //   the scene's program: programChanged(), addDefines(), setUniforms();
 //   whether to draw the maps: stale(); the depth pass: depthDefines(), drawCasters(); after it:
-//     prefilter(); the scene pass: depthMVP, bind(), drawMovingCaster(); the debug view:
+//     prefilter(); the scene pass: bind(), drawMovingCaster(); the debug view:
 //     quadDefines(), maps().
 #pragma once
 #include <GL/glew.h>
@@ -65,8 +66,9 @@ public:
     // casters drawn into it through its box.
     void drawCasters(GLuint depthProgramID, const DrawCasters& drawRoom);
     // After the depth pass: what a technique makes of the maps before they are read (ESM's blur,
-    // in pass esm_filter), through the full-screen quad. false after app.fail.
-    bool prefilter(GLuint quad_vertexbuffer);
+    // in pass esm_filter), through the full-screen quad and ESMFilter's programs (main's, so that
+    // they outlive the maps). false after app.fail.
+    bool prefilter(GLuint quad_vertexbuffer, ogl::ShaderVariants& filterShaders);
     // The scene pass, with programID in use: the maps on unit 1 (and 2) and what reads them.
     void bind(GLuint programID, const glm::mat4& biasMatrix);
     // The moving caster, drawn by the scene's program as the room is (attributes 0-2 enabled).
@@ -85,9 +87,11 @@ public:
     virtual int maps() const { return 1; }
     virtual ogl::Defines quadDefines() const { return {{"LAYERED", 0}}; }
 
-    // The text's one box of light, which the scene pass's DepthBiasMVP is made from (identity for
-    // the maps whose boxes the shader holds itself).
-    glm::mat4 depthMVP{1.0f};
+    // The text's box of light (main's depthMVP) must be made again: --light, or the scene changed.
+    bool lightChanged() const { return app.changed({"light", "scene"}); }
+    // On the field, the directional light's box grown to hold all of it: 30 m over its depth
+    // range, the bias's scale (1 for the text's box, left as it is).
+    float fitScene(glm::mat4& depthMVP) const;
 
 protected:
     // What each implementation does, in the order the calls above use it: makes its maps ("" or
@@ -111,8 +115,6 @@ protected:
     bool boxesChanged() const { return fresh() || app.changed("scene"); }
     // The text's box holding the room; on the field, a box grown to hold all of it.
     LightBox fixedBox(glm::vec3 towardLight) const;
-    // On the field, the text's box (depthMVP, and 30 m / its depth range) grown to hold all of it.
-    void fitScene(glm::mat4& textDepthMVP, float& biasScale) const;
 
     ogl::App& app;
     const Scene& room;
@@ -127,7 +129,6 @@ private:
     glm::mat4 lastView{0.0f}, lastProjection{0.0f};  // the camera, as stale() last saw it
     MovingBox box;
     ExponentialShadowMap esm;
-    ogl::ShaderVariants esmFilters{"Passthrough.vertexshader", "ESMFilter.fragmentshader"};
 };
 
 // The going further's maps when the knobs ask for them (--light point; --lights, --light-frustum

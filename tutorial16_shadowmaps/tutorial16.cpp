@@ -29,7 +29,8 @@ static const std::vector<std::string> kFilters = {"hard", "pcf", "poisson4", "po
 // the directional light's box (or the spot light's frustum, the text's going further).
 class ShadowMap : public LightMaps {
 public:
-    using LightMaps::LightMaps;
+    ShadowMap(ogl::App& app, const Scene& room, const Light& light, const glm::mat4& depthMVP, const float& biasScale)
+        : LightMaps(app, room, light), depthMVP(depthMVP), biasScale(biasScale) {}
     ~ShadowMap() override {
         glDeleteFramebuffers(1, &FramebufferName);
         glDeleteTextures(1, &depthTexture);
@@ -58,21 +59,6 @@ protected:
             return std::string("the shadow-map framebuffer is incomplete: ") + ogl::glFramebufferStatusName(status);
         return "";
     }
-    // The light does not move: its matrices change only with --light. The box holds the whole
-    // room; the spot light's frustum is the text's "going further".
-    void follow() override {
-        if (!boxesChanged()) return;  // GLM now takes radians where the text's took degrees
-        glm::mat4 depthProjectionMatrix = glm::ortho<float>(-10, 10, -10, 10, -10, 20);
-        glm::mat4 depthViewMatrix = glm::lookAt(light.lightInvDir, glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
-        if (spot) {
-            depthProjectionMatrix = glm::perspective<float>(glm::radians(45.0f), 1.0f, light.spotNear, light.spotFar);
-            depthViewMatrix = glm::lookAt(light.lightPos, light.lightPos - light.lightInvDir, glm::vec3(0, 1, 0));
-        }
-        glm::mat4 depthModelMatrix = glm::mat4(1.0);
-        depthMVP = depthProjectionMatrix * depthViewMatrix * depthModelMatrix;
-        biasScale = 1.0f;
-        if (!spot) fitScene(depthMVP, biasScale);
-    }
     void bindTarget(int) override {  // Render to our framebuffer, all of the shadow map.
         glBindFramebuffer(GL_FRAMEBUFFER, FramebufferName);
         glViewport(0, 0, size, size);
@@ -87,7 +73,8 @@ protected:
 
 private:
     GLuint FramebufferName = 0, depthTexture = 0;
-    float biasScale = 1.0f;  // 30 m / the box's depth range (the text's box: 1)
+    const glm::mat4& depthMVP;  // main's
+    const float& biasScale;     // 30 m / the box's depth range (the text's box: 1)
 };
 
 // The text's knobs; the going further's go in after those they extend (light_maps.cpp).
@@ -152,6 +139,20 @@ static void filterShadowSampler(GLuint shadowSampler, const std::string& lookup)
     glSamplerParameteri(shadowSampler, GL_TEXTURE_MIN_FILTER, filtering);
 }
 
+// Compute the MVP matrix from the light's point of view: the directional light's box holds the
+// whole room; the spot light's frustum is the text's "going further". GLM now takes radians where
+// the text's took degrees.
+static glm::mat4 lightMVP(const Light& light, bool spot) {
+    glm::mat4 depthProjectionMatrix = glm::ortho<float>(-10, 10, -10, 10, -10, 20);
+    glm::mat4 depthViewMatrix = glm::lookAt(light.lightInvDir, glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+    if (spot) {
+        depthProjectionMatrix = glm::perspective<float>(glm::radians(45.0f), 1.0f, light.spotNear, light.spotFar);
+        depthViewMatrix = glm::lookAt(light.lightPos, light.lightPos - light.lightInvDir, glm::vec3(0, 1, 0));
+    }
+    glm::mat4 depthModelMatrix = glm::mat4(1.0);
+    return depthProjectionMatrix * depthViewMatrix * depthModelMatrix;
+}
+
 // The program of `shaders` for these defines; 0 after app.fail.
 static GLuint program(ogl::App& app, ogl::ShaderVariants& shaders, const ogl::Defines& defines) {
     GLuint programID = shaders.get(defines);
@@ -199,14 +200,12 @@ int main(int argc, char** argv) {
     ogl::ShaderVariants simpleShaders("ShadowMapping_SimpleVersion.vertexshader",
                                       "ShadowMapping_SimpleVersion.fragmentshader");
     ogl::ShaderVariants quadShaders("Passthrough.vertexshader", "SimpleTexture.fragmentshader");
-
+    ogl::ShaderVariants filterShaders("Passthrough.vertexshader", "ESMFilter.fragmentshader");  // prefilter()
     GLuint Texture = loadDDS("uvmap.DDS");
     if (!Texture) return app.fail("cannot load the texture");
     Scene room;  // loaded in the loop, for --scene
-
     GLuint shadowSampler, plainSampler;  // how the map is read: compared (PCF), or its raw depths
     makeSamplers(shadowSampler, plainSampler);
-
     glm::vec3 lightInvDir = glm::vec3(0.5f, 2, 2);  // towards the light
     glm::vec3 lightPos(5, 20, 20);                   // the spot light's, and its frustum's planes
     const Light light = {lightInvDir, lightPos, 2.0f, 50.0f};
@@ -216,7 +215,6 @@ int main(int argc, char** argv) {
                          0.0, 0.5, 0.0, 0.0,
                          0.0, 0.0, 0.5, 0.0,
                          0.5, 0.5, 0.5, 1.0);
-
     // The debug view's quad: 2 triangles covering clip space, drawn into a corner viewport.
     static const GLfloat g_quad_vertex_buffer_data[] = {
         -1.0f, -1.0f, 0.0f,  1.0f, -1.0f, 0.0f,  -1.0f, 1.0f, 0.0f,
@@ -229,6 +227,8 @@ int main(int argc, char** argv) {
 
     std::unique_ptr<LightMaps> lightMaps;  // the text's ShadowMap, or the going further's
     GLuint programID = 0, MatrixID = 0, ViewMatrixID = 0, ModelMatrixID = 0, DepthBiasID = 0, ShadowMapID = 0;
+    glm::mat4 depthMVP(1.0f);
+    float biasScale = 1.0f;  // 30 m / the box's depth range (the text's box: 1)
     while (app.frame()) {
         const bool simple = app.knob("variant") == "simple";
         const bool shadows = app.knob("shadows") == "on";
@@ -240,9 +240,13 @@ int main(int argc, char** argv) {
         if (LightMaps::knobsChanged(app)) {
             lightMaps.reset();
             lightMaps = makeGoingFurtherMaps(app, room, light);
-            if (!lightMaps) lightMaps = std::make_unique<ShadowMap>(app, room, light);
+            if (!lightMaps) lightMaps = std::make_unique<ShadowMap>(app, room, light, depthMVP, biasScale);
         }
         if (!lightMaps->update()) break;  // made when new, with --shadows on
+        if (lightMaps->lightChanged()) {  // the light does not move: its matrices change only with --light
+            depthMVP = lightMVP(light, app.knob("light") == "spot");
+            biasScale = lightMaps->fitScene(depthMVP);  // grown to hold the going further's field
+        }
         const std::string lookup = lightMaps->lookup(app.knob("filter"));
 
         computeMatricesFromInputs();
@@ -260,8 +264,7 @@ int main(int argc, char** argv) {
             ShadowMapID = glGetUniformLocation(programID, "shadowMap");
         }
 
-        // The text draws the map every frame, but the room and the light stand still, so
-        // on-change draws it when the faces it keeps change (--cull) or the maps say so.
+        // The text draws the map each frame; on-change when the faces it keeps or the maps change.
         const bool redrawMap = lightMaps->stale(ViewMatrix, ProjectionMatrix) ||
                                app.knob("shadow-update") == "every-frame" || app.changed("cull");
         if (shadows && redrawMap) {
@@ -276,8 +279,8 @@ int main(int argc, char** argv) {
             GLint depthMatrixID = glGetUniformLocation(depthProgramID, "depthMVP");
             glEnableVertexAttribArray(0);
             // Into each map (the text's one), everything that casts, through its box of light.
-            lightMaps->drawCasters(depthProgramID, [&](const glm::mat4& depthMVP) {
-                glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &depthMVP[0][0]);
+            lightMaps->drawCasters(depthProgramID, [&](const glm::mat4& boxMVP) {  // the text's: depthMVP
+                glUniformMatrix4fv(depthMatrixID, 1, GL_FALSE, &boxMVP[0][0]);
                 glBindBuffer(GL_ARRAY_BUFFER, room.vertexbuffer);
                 glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
                 glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, room.elementbuffer);
@@ -285,7 +288,7 @@ int main(int argc, char** argv) {
             });
             glDisableVertexAttribArray(0);
         }
-        if (shadows && redrawMap && !lightMaps->prefilter(quad_vertexbuffer)) break;  // ESM's blur
+        if (shadows && redrawMap && !lightMaps->prefilter(quad_vertexbuffer, filterShaders)) break;
         {
             auto pass = app.pass("scene");
             // Render to the screen: where the text binds framebuffer 0, with its viewport back.
@@ -296,7 +299,7 @@ int main(int argc, char** argv) {
             glUseProgram(programID);
             glm::mat4 ModelMatrix = glm::mat4(1.0);
             glm::mat4 MVP = ProjectionMatrix * ViewMatrix * ModelMatrix;
-            glm::mat4 depthBiasMVP = biasMatrix * lightMaps->depthMVP;
+            glm::mat4 depthBiasMVP = biasMatrix * depthMVP;
             glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
             glUniformMatrix4fv(ModelMatrixID, 1, GL_FALSE, &ModelMatrix[0][0]);
             glUniformMatrix4fv(ViewMatrixID, 1, GL_FALSE, &ViewMatrix[0][0]);
@@ -337,9 +340,8 @@ int main(int argc, char** argv) {
             glEnableVertexAttribArray(0);
             glBindBuffer(GL_ARRAY_BUFFER, quad_vertexbuffer);
             glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-            const int maps = lightMaps->maps();
-            const int side = std::min(std::min(app.width(), app.height()) * 2 / 5, app.width() / maps);
-            for (int i = 0; i < maps; ++i) {
+            const int side = std::min(std::min(app.width(), app.height()) * 2 / 5, app.width() / lightMaps->maps());
+            for (int i = 0; i < lightMaps->maps(); ++i) {
                 glViewport(i * side, 0, side, side);
                 glUniform1i(glGetUniformLocation(quad_programID, "layer"), i);
                 glDrawArrays(GL_TRIANGLES, 0, 6);
@@ -353,7 +355,7 @@ int main(int argc, char** argv) {
     for (GLuint sampler : {shadowSampler, plainSampler}) glDeleteSamplers(1, &sampler);
     glDeleteBuffers(1, &quad_vertexbuffer);
     deleteScene(room);
-    for (ogl::ShaderVariants* variants : {&depthShaders, &fullShaders, &simpleShaders, &quadShaders})
+    for (ogl::ShaderVariants* variants : {&depthShaders, &fullShaders, &simpleShaders, &quadShaders, &filterShaders})
         variants->deleteAll();
     glDeleteTextures(1, &Texture);
     glDeleteVertexArrays(1, &VertexArrayID);
