@@ -1,6 +1,16 @@
 #include "soft_particles.hpp"
 
+#include "common/controls.hpp"
 #include "common/framework/gldebug.hpp"
+#include "yard.hpp"
+
+std::vector<ogl::Knob> SceneDepth::knobs() {
+    return {ogl::Knob::choice("soft", "off",
+                              "particles in the yard: on fades each one out where it comes within "
+                              "--soft-distance of the floor or a box behind it (no hard line where it cuts in)",
+                              {"off", "on"}),
+            ogl::Knob::number("soft-distance", 0.5, "particles: --soft's fade, in metres", 0.01, 10)};
+}
 
 std::string SceneDepth::ensure(int w, int h) {
     if (framebuffer && w == width && h == height) return "";
@@ -33,6 +43,31 @@ const std::vector<float>& SceneDepth::read() {
     glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depths.data());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
     return depths;
+}
+
+bool SceneDepth::render(ogl::App& app, Yard& yard, const glm::mat4& ViewProjectionMatrix) {
+    if (app.knob("soft") != "on" && app.knob("collide") != "depth") return true;
+    auto pass = app.pass("particles.scene_depth");
+    std::string error = ensure(app.width(), app.height());
+    if (!error.empty()) {
+        app.fail(error);
+        return false;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, app.width(), app.height());
+    glClear(GL_DEPTH_BUFFER_BIT);
+    yard.drawBoxes(ViewProjectionMatrix);
+    glBindFramebuffer(GL_FRAMEBUFFER, app.screenFramebuffer());
+    return true;
+}
+
+void SceneDepth::setUniforms(ogl::App& app, GLuint programID) const {
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, depthTexture);
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(glGetUniformLocation(programID, "sceneDepth"), 1);
+    glUniform2f(glGetUniformLocation(programID, "NearFar"), 0.1f, ogl::controls().farPlane);
+    glUniform1f(glGetUniformLocation(programID, "SoftDistance"), float(app.knobNumber("soft-distance")));
 }
 
 void SceneDepth::destroy() {

@@ -11,7 +11,15 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
+#include "common/framework/app.hpp"
+
+struct Yard;
+
 struct SceneDepth {
+    static std::vector<ogl::Knob> knobs();  // --soft, --soft-distance
+
     GLuint framebuffer = 0, depthTexture = 0;
     int width = 0, height = 0;
 
@@ -20,6 +28,11 @@ struct SceneDepth {
     std::string ensure(int w, int h);
     // The depths read back to the CPU (--collide depth with --sim cpu), rows bottom first.
     const std::vector<float>& read();
+    // In the yard, after its boxes, where --soft on or --collide depth reads it: pass
+    // particles.scene_depth, the yard's depth again into the texture; false: it could not be (said why).
+    bool render(ogl::App& app, Yard& yard, const glm::mat4& ViewProjectionMatrix);
+    // --soft on, after glUseProgram: the particle program's fade by that depth.
+    void setUniforms(ogl::App& app, GLuint programID) const;
     void destroy();
 
     std::vector<float> depths;
