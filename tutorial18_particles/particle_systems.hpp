@@ -29,5 +29,5 @@ void makeContainers(ogl::App& app, ParticleContainers& ParticlesContainers);
 // MaxParticles, all the containers' together.
 int updateContainers(ogl::App& app, ParticleContainers& ParticlesContainers);
 // Attributes 1, 2 and 3 (position and size, colour, age) from particle `first` of their buffers
-// on: each container's own instances with --container separate.
+// on: each container's own instances with --container separate; from 0 after --sim gpu's draw.
 void pointInstanceAttributes(GLintptr first, GLuint positionBuffer, GLuint colorBuffer, GLuint ageBuffer);

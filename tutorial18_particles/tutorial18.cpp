@@ -35,7 +35,6 @@ static const GLfloat g_vertex_buffer_data[] = {
     -0.5f, -0.5f, 0.0f,  0.5f, -0.5f, 0.0f,  -0.5f, 0.5f, 0.0f,  0.5f, 0.5f, 0.0f,
 };
 
-
 // The first half of the lesson: the health bar. Made when --variant billboards starts, one frame
 // drawn by draw(), deleted when the variant changes or the lesson ends.
 struct Billboards {
@@ -226,19 +225,32 @@ struct Particles {
         if (inYard && !(yard.draw(app, ViewProjectionMatrix) && sceneDepth.render(app, yard, ViewProjectionMatrix)))
             return false;
 
-        // Simulate (--sim gpu: there, and drawn unsorted from its own buffers), sort, upload.
-        const int ParticlesCount = gpuSim ? gpu.simulate(app, delta, ViewProjectionMatrix, sceneDepth.depthTexture)
-                                          : simulate(app, delta, CameraPosition, ViewProjectionMatrix, MaxParticles);
-        if (ParticlesCount <= 0) return ParticlesCount == 0;  // -1: it failed (said why)
-        ogl::ParticleSort sort = ogl::ParticleSort::Fast;
-        ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
-        if (!gpuSim && sort != ogl::ParticleSort::None) {  // far to near, before the upload: this frame's order
-            // Each container alone: with one a system, a far particle of a system drawn later
-            // still covers a near one drawn earlier (the text's warning).
-            auto pass = app.pass("particles.sort");
-            for (auto& container : ParticlesContainers) container->sort(sort);
-        }
-        if (!gpuSim) {
+        // Simulate, sort, upload: the text's, on the CPU; --sim gpu simulates there, draws unsorted.
+        int ParticlesCount = 0;
+        if (gpuSim) {
+            ParticlesCount = gpu.simulate(app, delta, ViewProjectionMatrix, sceneDepth.depthTexture);
+            if (ParticlesCount <= 0) return ParticlesCount == 0;  // -1: it failed (said why)
+        } else {
+            bool idle = true;  // nothing alive and nothing to spawn: no particle work at all
+            for (auto& container : ParticlesContainers) idle = idle && container->ParticlesCount() == 0 && container->rate() == 0;
+            if (idle) return true;
+            {
+                auto pass = app.pass("particles.sim");
+                for (auto& container : ParticlesContainers) container->simulate(delta, CameraPosition);
+            }
+            yard.collide(app, ParticlesContainers, delta, ViewProjectionMatrix, sceneDepth);  // in the yard
+            for (auto& container : ParticlesContainers) ParticlesCount += container->ParticlesCount();
+            if (app.showsValues()) {  // the overlay's read-outs (and --stats's, which the knob walks check)
+                app.showValue("particles", std::to_string(ParticlesCount) + " of " + std::to_string(MaxParticles));
+                yard.showInside(app, ParticlesContainers);
+            }
+            if (ParticlesCount == 0) return true;
+            ogl::ParticleSort sort = ogl::ParticleSort::Fast;
+            ogl::parseParticleSort(app.knob("sort"), sort);  // the knob allows only the three names
+            if (sort != ogl::ParticleSort::None) {  // far to near, before the upload: this frame's order
+                auto pass = app.pass("particles.sort");  // each container alone (particle_systems.hpp)
+                for (auto& container : ParticlesContainers) container->sort(sort);
+            }
             auto pass = app.pass("particles.upload");
             // Buffer orphaning: a fresh store each frame, so the driver need not wait for the GPU
             // to finish drawing the last one (http://www.opengl.org/wiki/Buffer_Object_Streaming).
@@ -264,10 +276,9 @@ struct Particles {
 
         auto pass = app.fragmentCountingPass("particles.draw");  // its fragments are its cost
         glEnable(GL_BLEND);
-        // The text's fountain has nothing opaque in front of it, so every depth test would pass:
-        // none is made (llvmpipe pays for it on every fragment: 6 % of this frame); the yard's
-        // boxes hide what is behind them, so there it is. With depth writes off, a particle never
-        // hides the ones drawn after it (with --sort none too).
+        // The text's fountain has nothing opaque in front of it: no depth test (llvmpipe pays for
+        // it on every fragment: 6 % of this frame); the yard's boxes hide what is behind them, so
+        // there it is. Depth writes off: a particle never hides those drawn after it (--sort none too).
         if (!inYard) glDisable(GL_DEPTH_TEST);
         glDepthMask(GL_FALSE);
         glBindBuffer(GL_ARRAY_BUFFER, tight ? tightParticle.quadCorners : billboard_vertex_buffer);
@@ -304,27 +315,7 @@ struct Particles {
         return true;
     }
 
-    // The text's simulation loop, each container's, then the yard's collisions; ParticlesCount.
-    int simulate(ogl::App& app, double delta, const glm::vec3& CameraPosition, const glm::mat4& ViewProjectionMatrix,
-                 int MaxParticles) {
-        bool idle = true;  // nothing alive and nothing to spawn: no particle work at all
-        for (auto& container : ParticlesContainers) idle = idle && container->ParticlesCount() == 0 && container->rate() == 0;
-        if (idle) return 0;
-        {
-            auto pass = app.pass("particles.sim");
-            for (auto& container : ParticlesContainers) container->simulate(delta, CameraPosition);
-        }
-        yard.collide(app, ParticlesContainers, delta, ViewProjectionMatrix, sceneDepth);  // only in the yard
-        int ParticlesCount = 0;
-        for (auto& container : ParticlesContainers) ParticlesCount += container->ParticlesCount();
-        if (app.showsValues()) {  // the overlay's read-outs (and --stats's, which the knob walks check)
-            app.showValue("particles", std::to_string(ParticlesCount) + " of " + std::to_string(MaxParticles));
-            yard.showInside(app, ParticlesContainers);
-        }
-        return ParticlesCount;
-    }
-
-    void pointAttributesAt(GLintptr first) {  // attributes 1 to 3 from particle `first` on
+    void pointAttributesAt(GLintptr first) {  // 1 to 3 from particle `first` on
         pointInstanceAttributes(first, particles_position_buffer, particles_color_buffer, atlas.particles_age_buffer);
     }
 
