@@ -15,6 +15,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "billboard.hpp"
+#include "colored_mesh.hpp"
 #include "common/controls.hpp"
 #include "common/framework/app.hpp"
 #include "common/framework/cube.hpp"
@@ -39,23 +40,20 @@ static const GLfloat g_vertex_buffer_data[] = {
 // drawn by draw(), deleted when the variant changes or the lesson ends.
 struct Billboards {
     ogl::ShaderVariants billboardShaders{"Billboard.vertexshader", "Billboard.fragmentshader"};
-    GLuint programID = 0, cubeProgramID = 0, Texture = 0;
-    GLuint vertexbuffer = 0, colorbuffer = 0, billboard_vertex_buffer = 0;
+    ColoredMesh cube;  // lesson 4's
+    GLuint programID = 0, Texture = 0, billboard_vertex_buffer = 0;
     GLuint CameraRight_worldspace_ID, CameraUp_worldspace_ID, ViewProjMatrixID, BillboardPosID, BillboardSizeID,
-        LifeLevelID, TextureID, MatrixID;
+        LifeLevelID, TextureID;
     int mode = 0;
 
     bool make(ogl::App& app) {
-        cubeProgramID = LoadShaders("TransformVertexShader.vertexshader", "ColorFragmentShader.fragmentshader");
-        Texture = loadDDS("ExampleBillboard.DDS");
-        if (!cubeProgramID || !Texture) return false;
-        MatrixID = glGetUniformLocation(cubeProgramID, "MVP");
         // Lesson 4's cube with random vertex colours from --seed.
         GLfloat g_color_buffer_data[12 * 3 * 3];
         std::mt19937 rng(app.seed());
         for (GLfloat& c : g_color_buffer_data) c = float(rng() >> 8) * (1.0f / 16777216.0f);
-        vertexbuffer = makeBuffer(sizeof(ogl::cube::g_vertex_buffer_data), ogl::cube::g_vertex_buffer_data, GL_STATIC_DRAW);
-        colorbuffer = makeBuffer(sizeof(g_color_buffer_data), g_color_buffer_data, GL_STATIC_DRAW);
+        const bool cubeMade = cube.make(ogl::cube::g_vertex_buffer_data, g_color_buffer_data, 12 * 3);
+        Texture = loadDDS("ExampleBillboard.DDS");
+        if (!cubeMade || !Texture) return false;
         billboard_vertex_buffer = makeBuffer(sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
         return true;
     }
@@ -84,17 +82,7 @@ struct Billboards {
         glm::mat4 ViewProjectionMatrix = getProjectionMatrix() * ViewMatrix;
 
         // The cube, scaled down to 0.4 m.
-        glm::mat4 MVP = ViewProjectionMatrix * glm::scale(glm::mat4(1.0f), glm::vec3(0.2f));
-        glUseProgram(cubeProgramID);
-        glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &MVP[0][0]);
-        glEnableVertexAttribArray(0);
-        glBindBuffer(GL_ARRAY_BUFFER, vertexbuffer);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-        glEnableVertexAttribArray(1);
-        glBindBuffer(GL_ARRAY_BUFFER, colorbuffer);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-        glDrawArrays(GL_TRIANGLES, 0, 12 * 3);
-        glDisableVertexAttribArray(1);
+        cube.draw(ViewProjectionMatrix * glm::scale(glm::mat4(1.0f), glm::vec3(0.2f)));
 
         // The health bar: 1m*12cm, matching its texture's 256*32, above the cube.
         glm::vec3 BillboardPos(0.0f, 0.5f, 0.0f);
@@ -130,6 +118,7 @@ struct Billboards {
         glUniform2fv(BillboardSizeID, 1, &BillboardSize[0]);
         glUniform1f(LifeLevelID, LifeLevel);
         glUniformMatrix4fv(ViewProjMatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
+        glEnableVertexAttribArray(0);
         glBindBuffer(GL_ARRAY_BUFFER, billboard_vertex_buffer);
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
@@ -139,16 +128,11 @@ struct Billboards {
     }
 
     void destroy() {
-        for (GLuint buffer : {vertexbuffer, colorbuffer, billboard_vertex_buffer}) glDeleteBuffers(1, &buffer);
+        cube.destroy();
+        glDeleteBuffers(1, &billboard_vertex_buffer);
         billboardShaders.deleteAll();
-        glDeleteProgram(cubeProgramID);
         glDeleteTextures(1, &Texture);
     }
-};
-
-// The quad's 4 corners, a triangle strip, for the particle shader.
-static const GLfloat g_particle_quad_data[] = {
-    -0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f,
 };
 
 // The second half: the fountain. The text's Particle (life, cameradistance), ParticlesContainer,
@@ -173,7 +157,7 @@ struct Particles {
 
         // The quad, shared by every instance; then one x,y,z,size and one r,g,b,a per particle,
         // streamed every frame (sized there: --max-particles may change).
-        billboard_vertex_buffer = makeBuffer(sizeof(g_particle_quad_data), g_particle_quad_data, GL_STATIC_DRAW);
+        billboard_vertex_buffer = makeBuffer(sizeof(g_vertex_buffer_data), g_vertex_buffer_data, GL_STATIC_DRAW);
         particles_position_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
         particles_color_buffer = makeBuffer(0, NULL, GL_STREAM_DRAW);
         atlas.make();
@@ -282,7 +266,7 @@ struct Particles {
         if (!inYard) glDisable(GL_DEPTH_TEST);
         glDepthMask(GL_FALSE);
         glBindBuffer(GL_ARRAY_BUFFER, tight ? tightParticle.quadCorners : billboard_vertex_buffer);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, (void*)0);
+        glVertexAttribPointer(0, tight ? 2 : 3, GL_FLOAT, GL_FALSE, 0, (void*)0);  // the shader reads x, y
         glUseProgram(programID);
         tightParticle.setUniforms(programID, tight);
         glActiveTexture(GL_TEXTURE0);

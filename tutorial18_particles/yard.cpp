@@ -4,8 +4,6 @@
 #include <string>
 
 #include "common/framework/cube.hpp"
-#include "common/shader.hpp"
-#include "make_buffer.hpp"
 #include "soft_particles.hpp"
 
 const std::vector<ogl::ParticleCollider> kYardBoxes = {
@@ -27,9 +25,6 @@ std::vector<ogl::Knob> Yard::knobs() {
 }
 
 bool Yard::make() {
-    programID = LoadShaders("TransformVertexShader.vertexshader", "ColorFragmentShader.fragmentshader");
-    if (!programID) return false;
-    MatrixID = glGetUniformLocation(programID, "MVP");
     std::vector<glm::vec3> positions, colors;
     const glm::vec3 sun = glm::normalize(glm::vec3(0.3f, 1.0f, 0.5f));
     for (size_t b = 0; b < kYardBoxes.size(); ++b) {
@@ -47,40 +42,17 @@ bool Yard::make() {
             for (const glm::vec3& v : tri) positions.push_back(v), colors.push_back(color);
         }
     }
-    vertexCount = GLsizei(positions.size());
-    vertexbuffer = makeBuffer(GLsizeiptr(positions.size() * sizeof(glm::vec3)), positions.data(), GL_STATIC_DRAW);
-    colorbuffer = makeBuffer(GLsizeiptr(colors.size() * sizeof(glm::vec3)), colors.data(), GL_STATIC_DRAW);
-    GLint lessonVertexArray = 0;
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &lessonVertexArray);
-    glGenVertexArrays(1, &VertexArrayID);
-    glBindVertexArray(VertexArrayID);
-    for (GLuint attribute : {0u, 1u}) {  // positions, colours
-        glEnableVertexAttribArray(attribute);
-        glBindBuffer(GL_ARRAY_BUFFER, attribute == 0 ? vertexbuffer : colorbuffer);
-        glVertexAttribPointer(attribute, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
-    }
-    glBindVertexArray(GLuint(lessonVertexArray));
-    return true;
+    return boxes.make(&positions[0].x, &colors[0].x, GLsizei(positions.size()));
 }
 
 bool Yard::draw(ogl::App& app, const glm::mat4& ViewProjectionMatrix) {
-    if (!programID && !make()) {
+    if (!boxes.programID && !make()) {
         app.fail("cannot build the yard's shader program");
         return false;
     }
     auto pass = app.pass("yard");
     drawBoxes(ViewProjectionMatrix);
     return true;
-}
-
-void Yard::drawBoxes(const glm::mat4& ViewProjectionMatrix) {
-    GLint lessonVertexArray = 0;
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &lessonVertexArray);
-    glBindVertexArray(VertexArrayID);
-    glUseProgram(programID);
-    glUniformMatrix4fv(MatrixID, 1, GL_FALSE, &ViewProjectionMatrix[0][0]);
-    glDrawArrays(GL_TRIANGLES, 0, vertexCount);
-    glBindVertexArray(GLuint(lessonVertexArray));
 }
 
 void Yard::collide(ogl::App& app, ParticleContainers& ParticlesContainers, double delta,
@@ -106,9 +78,4 @@ void Yard::showInside(ogl::App& app, const ParticleContainers& ParticlesContaine
     app.showValue("inside a box", std::to_string(inside));
 }
 
-void Yard::destroy() {
-    glDeleteVertexArrays(1, &VertexArrayID);
-    for (GLuint buffer : {vertexbuffer, colorbuffer}) glDeleteBuffers(1, &buffer);
-    glDeleteProgram(programID);
-    *this = Yard();
-}
+void Yard::destroy() { boxes.destroy(); }

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "colored_mesh.hpp"
 #include "particle_systems.hpp"
 #include "particles.hpp"
 
@@ -17,15 +18,13 @@ struct SceneDepth;
 extern const std::vector<ogl::ParticleCollider> kYardBoxes;
 
 struct Yard {
-    // Its own vertex array: its attributes 0 and 1 are not the particles' (per-instance) ones.
-    GLuint VertexArrayID = 0, programID = 0, vertexbuffer = 0, colorbuffer = 0, MatrixID = 0;
-    GLsizei vertexCount = 0;
+    ColoredMesh boxes;  // its own vertex array: its attributes 0 and 1 are not the particles' ones
 
     static std::vector<ogl::Knob> knobs();  // --scene, --collide, --restitution
     // Pass yard: the boxes, made when first asked for; false: they could not be (said why).
     bool draw(ogl::App& app, const glm::mat4& ViewProjectionMatrix);
     // Opaque, before the particles: its depth hides the particles behind it.
-    void drawBoxes(const glm::mat4& ViewProjectionMatrix);
+    void drawBoxes(const glm::mat4& ViewProjectionMatrix) const { boxes.draw(ViewProjectionMatrix); }
     // After the CPU's simulation, in the yard, pass particles.collide: each container's particles
     // off the boxes' faces (--collide planes) or off the depths the camera sees (--collide depth).
     void collide(ogl::App& app, ParticleContainers& ParticlesContainers, double delta,
