@@ -478,7 +478,8 @@ void App::finish() {
     passes_.collect(true);
     if (options_.stats) printStats(true);
     if (options_.benchmark) printBenchmark();
-    if (context_->headless() && options_.screenshot.empty() && options_.frames == 0)
+    // The hint, but never after --benchmark's JSON, which must be stdout's last line.
+    if (context_->headless() && options_.screenshot.empty() && options_.frames == 0 && !options_.benchmark)
         std::printf("%s: rendered %d frame headless (%s); add --screenshot F.png to keep it\n", name_.c_str(),
                     frameIndex_ + 1, backendName(options_.backend));
 }

@@ -155,6 +155,24 @@ TEST(App, BenchmarkPrintsOneJsonLineWithThePassesThatRan) {
         EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
 }
 
+TEST(App, BenchmarkWithoutFramesEndsStdoutWithItsJsonLine) {
+    // Without --frames and --screenshot a headless run hints at --screenshot; not after the JSON,
+    // which scripts read as stdout's last line (the default 330 frames here).
+    Argv a({"app_test", "--backend", "egl", "--software", "--size", "8x8", "--benchmark"});
+    ::testing::internal::CaptureStdout();
+    {
+        ogl::App app(a.argc(), a.argv(), "test");
+        ASSERT_TRUE(app.ok());
+        while (app.frame()) glClear(GL_COLOR_BUFFER_BIT);
+        EXPECT_EQ(app.exitCode(), 0);
+    }
+    std::string out = ::testing::internal::GetCapturedStdout();
+    size_t start = out.rfind("{\"lesson\":");
+    ASSERT_NE(start, std::string::npos) << out;
+    EXPECT_EQ(out.find('\n', start), out.size() - 1) << out.substr(start);
+    EXPECT_NE(out.find("\"frames\":300"), std::string::npos) << out.substr(start);
+}
+
 TEST(App, StatsListOnlyThePassesOpenedInEachFrame) {
     Argv a({"app_test", "--backend", "egl", "--software", "--size", "16x8", "--stats", "--frames", "3"});
     ::testing::internal::CaptureStdout();
