@@ -292,6 +292,8 @@ struct Particles {
                 else if (n > 0) glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, n);
                 first += n;
             }
+            // Back to the first particle: one container next frame (--container shared) reads from there.
+            if (ParticlesContainers.size() > 1) pointAttributesAt(0);
         }
         glDepthMask(GL_TRUE);  // glClear writes depth only through the mask
         glEnable(GL_DEPTH_TEST);

@@ -131,6 +131,18 @@ TEST(LiveKnobs, ANewOrbitSpeedGoesOnFromTheAngleReached) {
     EXPECT_GT(ogl::compareImages(held.image, twenty.image, 8).failing, 1000u) << "and without the change it moves on";
 }
 
+TEST(LiveKnobs, OneContainerAfterSeparateOnesDrawsItsOwnParticles) {
+    // Lesson 18: --container separate points the instance attributes at each system's particles in
+    // turn; back to one container, they must point at its first again. A new container starts
+    // empty and steps by --dt alone, so 4 frames after the change are a fresh run's first 4.
+    const std::string flags = "--systems 2 --max-particles 2000 ";
+    LessonRun changed = renderLesson("tutorial18_particles", "egl", flags + "--container separate --set container=shared@5 --frames 9");
+    LessonRun fresh = renderLesson("tutorial18_particles", "egl", flags + "--container shared --frames 4");
+    ASSERT_EQ(changed.exitCode, 0) << changed.output;
+    ASSERT_EQ(fresh.exitCode, 0) << fresh.output;
+    EXPECT_EQ(ogl::compareImages(changed.image, fresh.image, 0).failing, 0u);
+}
+
 TEST(LiveKnobs, ASetOfAnUnknownKnobOrABadValueIsRefusedAtTheStart) {
     LessonRun unknown = runCommand(lessonPath("tutorial16_shadowmaps") + " --backend egl --set frobnicate=1@3");
     EXPECT_EQ(unknown.exitCode, 2);
