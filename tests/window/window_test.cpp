@@ -444,10 +444,14 @@ TEST(WindowOverlay, AClickOnACheckboxChangesTheKnobAndTheImageAndF1HidesIt) {
     ASSERT_TRUE(lesson.waitFor("ui: window at")) << lesson.log();
     Box box;
     ASSERT_TRUE(overlayBox(lesson.log(), "show-shadowmap", box)) << lesson.log();
-    // The checkbox's square is at the widget's left end.
-    ASSERT_TRUE(lesson.xdotool("mousemove " + std::to_string(box.x + box.h / 2) + " " + std::to_string(box.y + box.h / 2) +
-                               " click 1 mousemove 900 700"));  // then away: no tooltip
+    // The checkbox's square is at the widget's left end. ImGui reads the pointer's place once a
+    // frame, so the pointer gets there a frame or two before the click: sent together, a slow
+    // frame saw the click where the pointer had moved on to (it failed so under a loaded ctest).
+    ASSERT_TRUE(lesson.xdotool("mousemove " + std::to_string(box.x + box.h / 2) + " " + std::to_string(box.y + box.h / 2)));
+    ASSERT_TRUE(lesson.waitFrames(2));
+    ASSERT_TRUE(lesson.xdotool("click 1"));
     ASSERT_TRUE(lesson.waitFor("--show-shadowmap on")) << lesson.log();
+    ASSERT_TRUE(lesson.xdotool("mousemove 900 700"));  // then away: no tooltip
     ASSERT_TRUE(lesson.waitFrames(3));
 
     // F1: the overlay goes, and with it the ui pass; the whole picture is then headless's with the
