@@ -201,7 +201,7 @@ GLuint ogl::loadDDS(const char* imagepath, const DdsLoadOptions& options) {
         const char* names[] = {"DXT1", "DXT3", "DXT5", "RGB8", "RGBA8"};
         char line[256];
         std::snprintf(line, sizeof line, "%s: %s, %dx%d, %zu level%s, %zu bytes: 1/%.2f of RGBA8's %zu bytes",
-                      imagepath, names[int(image.format)], image.width, image.height, image.levels.size(),
+                      imagepath, names[int(image.fileFormat)], image.width, image.height, image.levels.size(),
                       image.levels.size() == 1 ? "" : "s", bytes.size(), double(rgba8) / double(bytes.size()), rgba8);
         *options.summary = line;
     }

@@ -44,6 +44,7 @@ bool decodeTGA(const uint8_t* data, size_t size, Pixels& out, std::string& error
 struct DdsImage {
     enum class Format { DXT1, DXT3, DXT5, RGB8, RGBA8 };
     Format format = Format::RGBA8;
+    Format fileFormat = Format::RGBA8;  // as stored: format becomes RGBA8 where the CPU had to decode
     int width = 0, height = 0;
     struct Level {
         int width, height;

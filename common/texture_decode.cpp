@@ -688,6 +688,7 @@ static bool decodeDDSInto(const uint8_t* data, size_t size, DdsImage& out, std::
             flipDxtLevel(out.format, level.bytes, level.width, level.height);
         }
     }
+    out.fileFormat = out.format;
     if (cpuFlip) out.format = DdsImage::Format::RGBA8;
     return true;
 }

@@ -1109,6 +1109,7 @@ TEST(DdsDxtFlip, UnevenHeightsAbove4DecodeTheWholeChainOnTheCpu) {
         DecodedDds d = dds(writeDDS(dxtSpec(c.f, c.w, c.h, uint32_t(c.levels)), chain));
         ASSERT_TRUE(d.ok) << d.error;
         EXPECT_EQ(d.image.format, Format::RGBA8);
+        EXPECT_EQ(d.image.fileFormat, c.f) << "what the file holds, for loadDDS's summary";
         ASSERT_EQ(d.image.levels.size(), size_t(c.levels));
         for (int i = 0; i < c.levels; ++i) {
             const DdsImage::Level& l = d.image.levels[size_t(i)];
