@@ -15,6 +15,14 @@ endif()
 option(OGL_BUILD_TESTS "Build the tests" ON)
 option(OGL_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
+# Where each lesson's files (shaders, assets) go: build/<lesson>/, beside its executable.
+set(OGL_FILES_ROOT ${CMAKE_BINARY_DIR})
+if(EMSCRIPTEN)
+  # The web build (CMakePresets.json "web", scripts/web.sh): the same lessons through emscripten's
+  # GLFW on WebGL 2. GL comes from common/web/ (our GLEW over WebGL 2), the assets and the
+  # golden-comparing imgdiff from the native build named by OGL_HOST_BUILD.
+  include(cmake/web.cmake)
+else()
 # Dependencies: all from Debian's packages (scripts/install-deps.sh).
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
@@ -25,6 +33,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # libimgui-dev: the core and its GLFW backend
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+endif()
 
 set(OGL_WARNINGS -Wall -Wextra)
 if(OGL_BUILD_TESTS)
@@ -32,7 +41,9 @@ if(OGL_BUILD_TESTS)
 endif()
 
 add_subdirectory(common)
-add_subdirectory(tools)
+if(NOT EMSCRIPTEN)
+  add_subdirectory(tools)
+endif()
 
 # ogl_add_lesson(<name> <sources...>)
 # Builds build/<name>/<name> and copies the lesson's shaders beside it. The copies are
@@ -41,8 +52,12 @@ function(ogl_add_lesson name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ogl_common)
   target_compile_options(${name} PRIVATE ${OGL_WARNINGS})
-  target_compile_definitions(${name} PRIVATE OGL_LESSON_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  set(out_dir ${CMAKE_BINARY_DIR}/${name})
+  if(EMSCRIPTEN)  # the page's file system has the lesson's files in /<lesson> (cmake/web.cmake)
+    target_compile_definitions(${name} PRIVATE OGL_LESSON_DIR="/${name}")
+  else()
+    target_compile_definitions(${name} PRIVATE OGL_LESSON_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endif()
+  set(out_dir ${OGL_FILES_ROOT}/${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${out_dir})
   file(GLOB shaders CONFIGURE_DEPENDS
        ${CMAKE_CURRENT_SOURCE_DIR}/*.vertexshader ${CMAKE_CURRENT_SOURCE_DIR}/*.fragmentshader)
@@ -57,6 +72,9 @@ function(ogl_add_lesson name)
   add_custom_target(${name}_files DEPENDS ${copies})
   add_dependencies(${name} ${name}_files)
   set_property(GLOBAL APPEND PROPERTY OGL_LESSONS ${name})
+  if(EMSCRIPTEN)
+    ogl_web_lesson(${name})
+  endif()
 endfunction()
 
 add_subdirectory(playground)
@@ -78,6 +96,10 @@ add_subdirectory(tutorial17_rotations)
 add_subdirectory(tutorial11_2d_text)
 add_subdirectory(tutorial13_normal_mapping)
 add_subdirectory(tutorial18_particles)
+if(EMSCRIPTEN)
+  ogl_web_pages()  # the gallery and the web tests (cmake/web.cmake)
+  return()
+endif()
 add_subdirectory(misc05_picking)
 add_subdirectory(bench)
 

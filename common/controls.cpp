@@ -1,5 +1,9 @@
 #include "controls.hpp"
 
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
+#endif
+
 #include <GL/glew.h>
 #include <GLFW/glfw3.h>
 
@@ -136,7 +140,9 @@ void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
 
 void listen(GLFWwindow* window) {
     g_nextButton = glfwSetMouseButtonCallback(window, onMouseButton);
+#ifdef GLFW_RAW_MOUSE_MOTION  // GLFW 3.3; emscripten's GLFW is 3.2, and a page gets the browser's motion
     if (glfwRawMouseMotionSupported()) glfwSetInputMode(window, GLFW_RAW_MOUSE_MOTION, GLFW_TRUE);
+#endif
     g_nextScroll = glfwSetScrollCallback(window, onScroll);
     g_nextEnter = glfwSetCursorEnterCallback(window, onCursorEnter);
     g_nextFocus = glfwSetWindowFocusCallback(window, onFocus);
@@ -148,11 +154,23 @@ void listen(GLFWwindow* window) {
 void capture(GLFWwindow* window, bool captured) {
     if (captured == g_captured) return;
     g_captured = captured;
+#ifdef __EMSCRIPTEN__
+    (void)window;  // a page locks the pointer itself, on a click (wantsTurning)
+#else
     glfwSetInputMode(window, GLFW_CURSOR, captured ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
+#endif
     g_settleFrames = kSettleFrames;
 }
 
 bool wantsTurning(GLFWwindow* window, const App& app) {
+#ifdef __EMSCRIPTEN__
+    // A page may lock the pointer only inside a click's handler: a click on the canvas locks it
+    // (the page's Module.elementPointerLock), ESC gives it back, and the camera turns while locked.
+    (void)window;
+    (void)app;
+    EmscriptenPointerlockChangeEvent lock;
+    return emscripten_get_pointerlock_status(&lock) == EMSCRIPTEN_RESULT_SUCCESS && lock.isActive;
+#endif
     if (!app.uiShown()) return true;
     bool held = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     if (!held) {

@@ -10,6 +10,7 @@
 
 #include <sys/mman.h>
 
+#include "framework/from_chars.hpp"
 #include "framework/resources.hpp"
 
 // Where the time went, profiled on the 66 MB file of bench/cpu_benchmarks: from_chars for
@@ -93,12 +94,12 @@ Parsed parseFloat(std::string_view word, float& out) {
     const char* b = word.data();
     const char* e = b + word.size();
     if (e - b > 1 && *b == '+' && (isDigit(b[1]) || b[1] == '.')) ++b;  // from_chars takes no '+'
-    std::from_chars_result r = std::from_chars(b, e, out);
+    std::from_chars_result r = ogl::fromChars(b, e, out);
     if (r.ptr != e) return Parsed::malformed;  // "1.2.3", "1e", "abc", ""
     if (r.ec == std::errc()) return std::isfinite(out) ? Parsed::ok : Parsed::outOfRange;  // nan, inf
     if (r.ec != std::errc::result_out_of_range) return Parsed::malformed;
     double d = 0;
-    std::from_chars_result rd = std::from_chars(b, e, d);
+    std::from_chars_result rd = ogl::fromChars(b, e, d);
     if (rd.ec == std::errc()) {
         if (std::fabs(d) > double(FLT_MAX)) return Parsed::outOfRange;
         out = float(d);
@@ -138,7 +139,7 @@ bool parseShortDecimal(const char*& p, const Cursor& cur, float& out) {
 [[gnu::noinline]] Parsed parseInteger(const char*& p, const char* e, long long& out) {
     const char* b = p;
     if (e - b > 1 && *b == '+' && isDigit(b[1])) ++b;
-    std::from_chars_result r = std::from_chars(b, e, out);
+    std::from_chars_result r = ogl::fromChars(b, e, out);
     if (r.ec == std::errc::invalid_argument) return Parsed::malformed;
     p = r.ptr;
     return r.ec == std::errc() ? Parsed::ok : Parsed::outOfRange;

@@ -75,6 +75,21 @@ std::string insertDefines(const std::string& source, const Defines& defines) {
     return source.substr(0, end + 1) + lines + "#line " + std::to_string(line + 1) + "\n" + source.substr(end + 1);
 }
 
+std::string toGLSLES(const std::string& source) {
+    size_t version = source.find("#version 330");
+    if (version == std::string::npos) return source;
+    size_t end = source.find('\n', version);
+    long line = 1 + long(std::count(source.begin(), source.begin() + long(version), '\n'));
+    // ES gives fragment shaders no default float precision, and no sampler but 2D and cube one.
+    std::string precision = "precision highp float; precision highp int; precision highp sampler2D; "
+                            "precision highp samplerCube; precision highp sampler3D; precision highp sampler2DArray; "
+                            "precision highp sampler2DShadow; precision highp samplerCubeShadow; "
+                            "precision highp sampler2DArrayShadow;";
+    std::string head = source.substr(0, version) + "#version 300 es\n" + precision + "\n#line " +
+                       std::to_string(line + 1) + "\n";
+    return end == std::string::npos ? head : head + source.substr(end + 1);
+}
+
 ShaderVariants::ShaderVariants(std::string vertexFile, std::string fragmentFile)
     : vertexFile_(std::move(vertexFile)), fragmentFile_(std::move(fragmentFile)) {}
 
@@ -125,6 +140,9 @@ bool compileFile(GLuint shader, const char* path, const ogl::Defines& defines) {
     // by one; the file goes in verbatim so that errors name the right line.
     if (defines.empty()) std::printf("Compiling shader : %s\n", path);
     else std::printf("Compiling shader : %s (%s)\n", path, ogl::definesText(defines, ", ").c_str());
+#ifdef __EMSCRIPTEN__
+    code = ogl::toGLSLES(code);  // the same file, in WebGL 2's dialect
+#endif
     code = ogl::insertDefines(code, defines);
     const char* source = code.c_str();
     GLint length = GLint(code.size());
@@ -195,6 +213,16 @@ GLuint LoadTransformFeedbackShader(const char* vertex_file_path, const std::vect
     }
     GLuint ProgramID = glCreateProgram();
     glAttachShader(ProgramID, VertexShaderID);
+#ifdef __EMSCRIPTEN__
+    // OpenGL ES links no program without a fragment shader, even one that only captures vertices.
+    GLuint FragmentShaderID = glCreateShader(GL_FRAGMENT_SHADER);
+    const char* nothing = "#version 300 es\nvoid main() {}\n";
+    glShaderSource(FragmentShaderID, 1, &nothing, nullptr);
+    glCompileShader(FragmentShaderID);
+    glAttachShader(ProgramID, FragmentShaderID);
+    glTransformFeedbackVaryings(ProgramID, GLsizei(varyings.size()), varyings.data(), GL_INTERLEAVED_ATTRIBS);
+    return linkProgram(ProgramID, {VertexShaderID, FragmentShaderID}, vertex_file_path);
+#endif
     // Before linking: the link decides where each captured output goes.
     glTransformFeedbackVaryings(ProgramID, GLsizei(varyings.size()), varyings.data(), GL_INTERLEAVED_ATTRIBS);
     return linkProgram(ProgramID, {VertexShaderID}, vertex_file_path);

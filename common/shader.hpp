@@ -37,6 +37,12 @@ std::string annotateShaderLog(const std::string& file, const std::string& log);
 // that gives the next line its number in the file.
 std::string insertDefines(const std::string& source, const Defines& defines);
 
+// The web build's shaders: GLSL 3.30 core as GLSL ES 3.00 (WebGL 2). `#version 330 core` becomes
+// `#version 300 es` with a default precision (highp) for floats, ints and every sampler type ES
+// gives none, and a #line that keeps the driver's line numbers those of the file. The rest of
+// the language the lessons use is common to both. Source without `#version 330` is returned as is.
+std::string toGLSLES(const std::string& source);
+
 // The programs of one pair of files, one for each set of defines, each built the first time it
 // is asked for and kept: a live knob change picks another (already built) program.
 class ShaderVariants {

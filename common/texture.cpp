@@ -52,10 +52,16 @@ public:
     UploadState& operator=(const UploadState&) = delete;
 
 private:
+#ifdef GL_UNPACK_SWAP_BYTES
     static constexpr size_t kCount = 8;
     static constexpr GLenum kStore[kCount] = {GL_UNPACK_ALIGNMENT,   GL_UNPACK_ROW_LENGTH,   GL_UNPACK_SKIP_ROWS,
                                               GL_UNPACK_SKIP_PIXELS, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_IMAGES,
                                               GL_UNPACK_SWAP_BYTES,  GL_UNPACK_LSB_FIRST};
+#else  // OpenGL ES (the web build) has neither byte-swapping nor bit order to store
+    static constexpr size_t kCount = 6;
+    static constexpr GLenum kStore[kCount] = {GL_UNPACK_ALIGNMENT,   GL_UNPACK_ROW_LENGTH,   GL_UNPACK_SKIP_ROWS,
+                                              GL_UNPACK_SKIP_PIXELS, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_IMAGES};
+#endif
     GLint store_[kCount] = {};
     GLint unpackBuffer_ = 0, activeTexture_ = GL_TEXTURE0, binding_ = 0;
 };
@@ -108,6 +114,12 @@ ogl::DdsStorage g_ddsStorage = ogl::DdsStorage::Auto;
 
 bool keepsDxtBlocks() {
     if (g_ddsStorage != ogl::DdsStorage::Auto) return g_ddsStorage == ogl::DdsStorage::Compressed;
+#ifdef __EMSCRIPTEN__
+    // The web: decoded, in every browser. WebGL has S3TC only where WEBGL_compressed_texture_s3tc
+    // is (not on most phones), and ES 3.0 generates no mipmaps for a compressed texture (lesson 5's
+    // --mipmaps generate).
+    return false;
+#endif
     const GLubyte* r = glGetString(GL_RENDERER);
     std::string renderer = r ? reinterpret_cast<const char*>(r) : "";
     bool software = renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;

@@ -12,9 +12,10 @@ packages=(
   xvfb xauth xdotool
   python3-matplotlib
   libbullet-dev
+  emscripten node-acorn chromium  # the web build and its tests in a real browser (scripts/web.sh)
 )
 # --docs: also what scripts/render-pages.sh needs to look at the pages (not needed by the tests).
-if [ "${1:-}" = "--docs" ]; then packages+=(pandoc chromium python3-pil fonts-wqy-microhei); fi
+if [ "${1:-}" = "--docs" ]; then packages+=(pandoc python3-pil fonts-wqy-microhei); fi
 
 missing=()
 for p in "${packages[@]}"; do

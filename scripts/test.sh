@@ -5,7 +5,8 @@
 #     same suite again but for the render cases in a window (label window-case) and the osmesa
 #     runs of each lesson's later cases (label osmesa-variant) and of the headless checks, plus the
 #     libFuzzer targets for a fixed number of inputs each.
-# Extra arguments go to both ctest runs (e.g. -R tutorial16).
+#  3. the web preset (scripts/web.sh): every lesson's page in headless Chromium (label web).
+# Extra arguments go to every ctest run (e.g. -R tutorial16).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 for preset in default asan; do
@@ -15,6 +16,9 @@ for preset in default asan; do
   echo "test: running ctest --preset $preset"
   if [ "$preset" = default ]; then
     ctest --preset "$preset" "$@"
+    scripts/web.sh
+    echo "test: running ctest --preset web"
+    ctest --preset web "$@"
   else
     # The render cases in a window add nothing under the sanitizers that their headless runs
     # and window_checks (which drive the window code) do not: they run in the default build only.

@@ -17,6 +17,9 @@
 #include "glnames.hpp"
 #include "image.hpp"
 #include "resources.hpp"
+#ifdef __EMSCRIPTEN__
+#include "page_web.hpp"
+#endif
 
 namespace ogl {
 
@@ -37,8 +40,10 @@ static bool haveDisplay() {
 // fountain's frame). Keeping up to 512 MiB of freed heap costs nothing until a lesson frees that
 // much, and makes the fountain 1.5x faster. OGL_NO_MALLOPT=1 turns it off, to measure it.
 static void keepFreedHeap() {
+#ifndef __EMSCRIPTEN__  // emscripten's malloc never gives memory back to the page
     if (const char* off = std::getenv("OGL_NO_MALLOPT"); off && *off) return;
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
 }
 
 static App* g_current = nullptr;
@@ -81,7 +86,9 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
     }
     setResourceDirs(lessonResourceDirs(options_.assets, lessonDir ? lessonDir : ""));
 
-    bool window = options_.backend == Backend::Window;
+    // The web page is a window: it runs until closed, with the clock, MSAA and input.
+    bool window = options_.backend == Backend::Window || options_.backend == Backend::Web;
+    bool web = options_.backend == Backend::Web;
     ContextConfig config;
     config.backend = options_.backend;
     config.gpu = options_.gpu;
@@ -100,8 +107,8 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
     }
     trackGLNames();  // from here on, every name handed out is one the leak check at exit looks at
     framesWanted_ = options_.frames > 0 ? options_.frames : options_.benchmark ? kBenchmarkFrames : (window ? 0 : 1);
-    uiShown_ = options_.ui == 1 || (options_.ui == -1 && window);
-    if (options_.benchmark || options_.stats || uiShown_) passes_.enable(true);
+    uiShown_ = options_.ui == 1 || (options_.ui == -1 && window && !web);  // the page shows what the overlay would
+    if (options_.benchmark || options_.stats || uiShown_ || web) passes_.enable(true);
     realClock_ = window && !options_.dtGiven;
 
     resetGLErrorCount();
@@ -132,21 +139,6 @@ void App::printStats(bool all) {
         std::printf("stats: frame %d: %s\n", nextStatsFrame_, passes_.describeFrame(nextStatsFrame_).c_str());
     }
     std::fflush(stdout);  // whole lines, as they come: a test may be reading them
-}
-
-static std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
 }
 
 static std::string jsonNumber(double v) {
@@ -206,6 +198,9 @@ App::~App() {
     }
     context_.reset();
     if (g_current == this) g_current = nullptr;
+#ifdef __EMSCRIPTEN__
+    web::lessonEnded(returnedExitCode_ >= 0 ? returnedExitCode_ : exitCode_);  // main() returns it next
+#endif
 }
 
 double App::wallClock() const { return clockSeconds() - clockStart_; }
@@ -329,6 +324,11 @@ static std::string liveGLObjects(const std::vector<unsigned int>& ownFramebuffer
 }
 
 int App::exitCode() {
+    returnedExitCode_ = checkedExitCode();
+    return returnedExitCode_;
+}
+
+int App::checkedExitCode() {
     if (exitCode_ != 0 || !context_) return exitCode_;
     overlay_.shutdown();  // the App's own objects go before the check for the lesson's
     checkGLErrors();  // errors in the lesson's clean-up count too
@@ -435,9 +435,13 @@ void App::endFrame() {
         saveScreenshot(name_ + "-" + std::to_string(frameIndex_) + ".png");  // in the working folder
     }
     if (last && !options_.screenshot.empty()) saveScreenshot(options_.screenshot);
+    if (!requestedScreenshot_.empty()) {
+        saveScreenshot(requestedScreenshot_);
+        requestedScreenshot_.clear();
+    }
     if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F1)) {
         uiShown_ = !uiShown_;
-        passes_.enable(uiShown_ || options_.stats || options_.benchmark);
+        passes_.enable(uiShown_ || options_.stats || options_.benchmark || options_.backend == Backend::Web);
     }
     context_->present();
     // The frame's time includes the GPU's work: measured (--benchmark) or plotted (the overlay).

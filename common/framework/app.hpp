@@ -84,6 +84,9 @@ public:
     bool set(const std::string& name, const std::string& value, std::string* error = nullptr);
     const std::vector<Knob>& knobs() const { return knobs_; }
 
+    // Saves the end of the next frame as a PNG at `path` (the web page's screenshots).
+    void requestScreenshot(std::string path) { requestedScreenshot_ = std::move(path); }
+
     // Prints "<lesson>: message" and makes the exit status 1; returns 1 for `return app.fail(...)`.
     int fail(const std::string& message);
     // 0 when everything went well (including --help), 2 for bad flags, 1 for anything else.
@@ -118,6 +121,7 @@ public:
     void removeEndOfFrame(int id);
 
 private:
+    int checkedExitCode();
     void endFrame();
     void drawOverlay();
     void applyKnobChanges();
@@ -128,6 +132,7 @@ private:
     void printBenchmark() const;
 
     std::string name_, title_;
+    std::string requestedScreenshot_;
     Options options_;
     std::vector<Knob> knobs_;
     PassTimer passes_;
@@ -143,6 +148,7 @@ private:
     std::vector<double> recentFrameMs_;
     double lastFrameStart_ = 0;
     int exitCode_ = 0;
+    int returnedExitCode_ = -1;  // what exitCode() last returned, -1 before it was asked
     int frameIndex_ = -1;
     int framesWanted_ = 0;  // 0: until closed
     bool stop_ = false;

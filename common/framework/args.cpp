@@ -1,4 +1,5 @@
 #include "args.hpp"
+#include "from_chars.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -12,6 +13,7 @@ const char* backendName(Backend b) {
         case Backend::Window: return "window";
         case Backend::Egl: return "egl";
         case Backend::OSMesa: return "osmesa";
+        case Backend::Web: return "web";
     }
     return "?";
 }
@@ -29,7 +31,7 @@ bool parseNumber(const std::string& s, double& out) {
     if (s.empty()) return false;
     const char* first = s.data();
     if (*first == '+') ++first;  // from_chars takes no '+'
-    auto [end, ec] = std::from_chars(first, s.data() + s.size(), out);
+    auto [end, ec] = fromChars(first, s.data() + s.size(), out);
     return ec == std::errc() && end == s.data() + s.size() && std::isfinite(out);
 }
 
@@ -253,6 +255,10 @@ private:
     }
 
     bool backend(const std::string& v, std::string& error) {
+#ifdef __EMSCRIPTEN__
+        if (v == "web") return o_.backend = Backend::Web, true;
+        return error = "--backend: the web build renders only into its page (web), got '" + v + "'", false;
+#endif
         if (v == "window") o_.backend = Backend::Window;
         else if (v == "egl") o_.backend = Backend::Egl;
         else if (v == "osmesa") o_.backend = Backend::OSMesa;
@@ -341,9 +347,28 @@ private:
 
 }  // namespace
 
+// s as a JSON string, quotes included.
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
 ParseResult parseArgs(const std::vector<std::string>& args, const std::vector<Knob>& knobs, bool haveDisplay) {
     ParseResult r;
     r.options.backend = haveDisplay ? Backend::Window : Backend::Egl;
+#ifdef __EMSCRIPTEN__
+    r.options.backend = Backend::Web;
+#endif
     for (const Knob& k : knobs) r.options.knobs[k.name] = k.defaultValue;
     Parser parser(args, knobs, r.options);
     r.ok = parser.run(r.error);
@@ -386,7 +411,11 @@ std::string usage(const std::string& program, const std::string& title, const st
         s << '\n';
     }
     s << "common flags:\n";
+#ifdef __EMSCRIPTEN__
+    line("--backend web", "the web build renders into its page's canvas");
+#else
     line("--backend window|egl|osmesa", "how to render (default: window with a display, else egl)");
+#endif
     line("--gpu", "require a hardware GPU (egl, window)");
     line("--software", "force Mesa's llvmpipe");
     line("--size WxH", "framebuffer size (default 1024x768)");

@@ -8,7 +8,8 @@
 
 namespace ogl {
 
-enum class Backend { Window, Egl, OSMesa };
+// Web: the page's canvas, in the web build only (its one backend).
+enum class Backend { Window, Egl, OSMesa, Web };
 const char* backendName(Backend b);
 
 // A lesson's own setting: `--name value` (or `--name` alone for a Flag) on the command line,
@@ -40,6 +41,9 @@ struct Knob {
 
 // Empty when `value` is allowed for the knob, else why not ("expects a number from 0 to 10").
 std::string checkKnobValue(const Knob& knob, const std::string& value);
+
+// s as a JSON string, quotes and escapes included (the --benchmark line, the web page).
+std::string jsonString(const std::string& s);
 
 constexpr int kBenchmarkFrames = 330;  // --benchmark without --frames
 

@@ -18,6 +18,24 @@ PassTimer::~PassTimer() {
     // The context may already be gone; the App deletes the queries through collect(true) first.
 }
 
+// GL_TIME_ELAPSED and GL_SAMPLES_PASSED queries: always in GL 3.3; on the web timer queries only
+// with EXT_disjoint_timer_query_webgl2 (without it a pass has no GPU time), fragment counts never.
+static bool gpuTimersAvailable() {
+#ifdef __EMSCRIPTEN__
+    static const bool available = web::hasExtension("EXT_disjoint_timer_query_webgl2");
+    return available;
+#else
+    return true;
+#endif
+}
+static bool fragmentCountsAvailable() {
+#ifdef __EMSCRIPTEN__
+    return false;
+#else
+    return true;
+#endif
+}
+
 void PassTimer::beginFrame(int frame) {
     frame_ = frame;
     if (enabled_) collect(false);
@@ -45,16 +63,20 @@ void PassTimer::begin(const char* name, bool countFragments) {
     s.frame = frame_;
     s.startMs = nowMs();
     passes_[index].samples.push_back(s);
-    GLuint query = takeQuery(freeQueries_), samples = countFragments ? takeQuery(freeSampleQueries_) : 0;
-    pending_.push_back({query, index, passes_[index].samples.size() - 1, samples});
-    glBeginQuery(GL_TIME_ELAPSED, query);
-    if (samples) glBeginQuery(GL_SAMPLES_PASSED, samples);
+    openTimed_ = gpuTimersAvailable();
+    openCounts_ = openCounts_ && openTimed_ && fragmentCountsAvailable();
+    if (openTimed_) {
+        GLuint query = takeQuery(freeQueries_), samples = openCounts_ ? takeQuery(freeSampleQueries_) : 0;
+        pending_.push_back({query, index, passes_[index].samples.size() - 1, samples});
+        glBeginQuery(GL_TIME_ELAPSED, query);
+        if (samples) glBeginQuery(GL_SAMPLES_PASSED, samples);
+    }
     openStart_ = nowMs();
 }
 
 void PassTimer::end() {
     if (open_ < 0) return;
-    glEndQuery(GL_TIME_ELAPSED);
+    if (openTimed_) glEndQuery(GL_TIME_ELAPSED);
     if (openCounts_) glEndQuery(GL_SAMPLES_PASSED);
     passes_[size_t(open_)].samples.back().cpuMs = nowMs() - openStart_;
     open_ = -1;

@@ -56,6 +56,7 @@ private:
     int frame_ = 0;
     int open_ = -1;  // index into passes_ of the pass now open, -1 if none
     bool openCounts_ = false;
+    bool openTimed_ = false;  // the open pass has a GPU time query
     double openStart_ = 0;
     std::vector<PassStats> passes_;
     std::vector<Pending> pending_;

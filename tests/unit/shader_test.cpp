@@ -134,6 +134,21 @@ TEST(ShaderDefines, GoAfterVersionWithALineDirective) {
     EXPECT_EQ(ogl::insertDefines("#version 330 core\nx\n", {}), "#version 330 core\nx\n");
 }
 
+TEST(ShaderToGLSLES, VersionBecomesEsWithPrecisionsAndTheFilesLineNumbers) {
+    std::string es = ogl::toGLSLES("// a comment\n#version 330 core\nin vec3 p;\n");
+    EXPECT_EQ(es.rfind("// a comment\n#version 300 es\nprecision highp float; precision highp int;", 0), 0u) << es;
+    for (const char* sampler : {"sampler2D", "samplerCube", "sampler3D", "sampler2DArray", "sampler2DShadow",
+                                "samplerCubeShadow", "sampler2DArrayShadow"})
+        EXPECT_NE(es.find(std::string("precision highp ") + sampler + ";"), std::string::npos) << sampler;
+    // GLSL ES 3.00's #line N numbers the next line N: "in vec3 p;" is line 3 of the file.
+    EXPECT_NE(es.find("\n#line 3\nin vec3 p;\n"), std::string::npos) << es;
+    EXPECT_EQ(ogl::toGLSLES("void main() {}\n"), "void main() {}\n");  // no #version 330: as it is
+    // Defines go in after the translation, and keep the numbering (the web build's order).
+    std::string both = ogl::insertDefines(ogl::toGLSLES("#version 330 core\nx\n"), {{"A", 1}});
+    EXPECT_EQ(both.rfind("#version 300 es\n#define A 1\n#line 2\nprecision", 0), 0u) << both;
+    EXPECT_NE(both.find(";\n#line 2\nx\n"), std::string::npos) << both;
+}
+
 TEST(ShaderLog, MesaNvidiaAndAmdLinesGetTheFileAndLine) {
     std::string out = ogl::annotateShaderLog("f.glsl",
                                              "0:12(5): error: syntax error, unexpected '}'\n"
