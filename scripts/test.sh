@@ -5,7 +5,8 @@
 #     same suite again but for the render cases in a window (label window-case) and the osmesa
 #     runs of each lesson's later cases (label osmesa-variant) and of the headless checks, plus the
 #     libFuzzer targets for a fixed number of inputs each.
-#  3. the web preset (scripts/web.sh): every lesson's page in headless Chromium (label web).
+#  3. the web preset (scripts/web.sh): every lesson's page in headless Chromium (label web), but
+#     the slowest cases (label web-slow: lesson 18's long fountains).
 # Extra arguments go to every ctest run (e.g. -R tutorial16).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,8 +18,8 @@ for preset in default asan; do
   if [ "$preset" = default ]; then
     ctest --preset "$preset" "$@"
     scripts/web.sh
-    echo "test: running ctest --preset web"
-    ctest --preset web "$@"
+    echo "test: running ctest --preset web (but the slowest cases, label web-slow)"
+    ctest --preset web -LE web-slow "$@"
   else
     # The render cases in a window add nothing under the sanitizers that their headless runs
     # and window_checks (which drive the window code) do not: they run in the default build only.

@@ -34,6 +34,15 @@ foreach(line ${not_lines})
   set(expected_${name} "${expected}")
 endforeach()
 
+# The cases whose frames take SwiftShader longest (lesson 18's fountains at 120 to 300 frames of
+# 200 ms or more, lesson 17's 300 frames): 15 to 50 s each on 2 cores, together half the web
+# tests' time. Label web-slow: scripts/test.sh leaves them out (ctest --preset web -L web-slow
+# runs them); their lessons' default cases and --sim gpu stay in.
+set(web_slow tutorial18_particles-whole tutorial18_particles-yard-depth-collide tutorial18_particles-sort-std
+    tutorial18_particles-sort-none tutorial18_particles-yard-collide tutorial18_particles-animate
+    tutorial18_particles-yard tutorial18_particles-systems2 tutorial18_particles-systems4-separate
+    tutorial18_particles-systems2-separate tutorial17_rotations-facing)
+
 read_lines(${CMAKE_SOURCE_DIR}/tests/render/cases.txt case_lines)
 foreach(line ${case_lines})
   separate_arguments(parts UNIX_COMMAND "${line}")
@@ -49,6 +58,9 @@ foreach(line ${case_lines})
       set(deliberate 3)  # the lesson's three GL_INVALID_ENUMs, which the browser reports too
     endif()
     add_test(NAME web.${name} COMMAND ${web_driver} --deliberate-gl-errors ${deliberate} golden ${name} ${lesson} ${parts})
+    if(name IN_LIST web_slow)
+      list(APPEND slow_tests web.${name})
+    endif()
   endif()
 endforeach()
 
@@ -70,3 +82,4 @@ endforeach()
 
 get_property(web_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${web_tests} PROPERTIES LABELS web TIMEOUT 300)
+set_tests_properties(${slow_tests} PROPERTIES LABELS "web;web-slow")

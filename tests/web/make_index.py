@@ -2,7 +2,8 @@
 """Writes out/web/index.html: the gallery of the web build, a row per lesson with its golden."""
 import html, os, shutil, sys
 
-src, out, lessons = sys.argv[1], sys.argv[2], sys.argv[3:]
+src, out = sys.argv[1], sys.argv[2]
+lessons = sorted(sys.argv[3:], key=lambda l: (l != "playground", l))  # the playground, then by number
 os.makedirs(os.path.join(out, "golden"), exist_ok=True)
 rows = []
 for lesson in lessons:
@@ -21,6 +22,7 @@ for lesson in lessons:
     rows.append(f'<a class="lesson" href="{lesson}.html">{img}<span>{html.escape(title)}</span></a>')
 page = """<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>ogl-tutorials on the web</title>
+<link rel="icon" href="data:,">
 <style>
 body { font: 14px/1.4 sans-serif; margin: 16px; background: #f4f4f6; color: #222; }
 #lessons { display: flex; flex-wrap: wrap; gap: 12px; }

@@ -6,9 +6,10 @@
       (App's own screenshot: glReadPixels, as natively). It must exit 0 with nothing on stderr, a
       clean console, and match tests/golden/NAME.png within the web tolerance (tolerance.txt).
   web_test.py COMMON knob NAME LESSON KNOB VALUE BASE [FLAGS...]
-      The page runs the lesson with its defaults; the test sets the KNOB control to VALUE, as a
-      learner does, and screenshots a later frame: it must match NAME's golden (the native
-      `--KNOB VALUE` case) and differ from BASE's by more than the tolerance lets through.
+      The page runs the lesson with its defaults (and FLAGS), standing still (--dt 0); the test
+      sets the KNOB control to VALUE, as a learner does. The frame after must be the frame the
+      page gives with --set KNOB=VALUE@0 (the same renderer: imgdiff --golden), must not be the
+      frame before, and the two must match NAME's and BASE's llvmpipe goldens (BASE "-": none).
   web_test.py COMMON fails LESSON EXPECTED [FLAGS...]
       What the web build cannot do (not_on_web.txt): the lesson must end with a non-zero status
       and the page's first error line must say EXPECTED.
@@ -130,12 +131,37 @@ def run_golden(args, browser, server):
         fail(browser, "does not match tests/golden/%s.png" % name)
 
 
+def screenshot_now(browser, path, out, timeout):
+    """The end of the running page's next frame, through App's screenshot, copied to `out`."""
+    browser.evaluate("oglPage.screenshot(%s)" % json.dumps(path))
+    browser.wait_for("oglPage.stdout.some(function (l) { return l.indexOf('wrote %s') === 0; })" % path, timeout,
+                     "the screenshot " + path)
+    read_png(browser, path, out)
+
+
+def strict(args, expected, actual, diff):
+    """The same renderer on both sides: the golden comparison of the native tests (imgdiff --golden)."""
+    r = subprocess.run([args.imgdiff, expected, actual, "--golden", "--diff", diff], capture_output=True, text=True)
+    return r.returncode == 0, (r.stdout + r.stderr).strip()
+
+
 def run_knob(args, browser, server):
     name, lesson, knob, value, base = args.rest[:5]
-    # --dt 0: the picture stands still, so a later frame is comparable with the golden's first.
-    browser.open(page_url(server, lesson, ["--size", SIZE, "--msaa", "0", "--dt", "0"] + args.rest[5:]))
+    flags = args.rest[5:]
+    out = lambda suffix: os.path.join(args.out, name + ".web-knob." + suffix)
+    # --dt 0: the picture stands still, so any frame is comparable with another and with the
+    # golden's first.
+    still = ["--size", SIZE, "--msaa", "0", "--dt", "0"]
+    # The same change as a flag, on this renderer: what --set (or the command line) gives.
+    browser.open(page_url(server, lesson, still + ["--frames", "1", "--screenshot", "/flag.png"] + flags +
+                          ["--set", "%s=%s@0" % (knob, value)]))
+    if wait_exit(browser, args.timeout) != 0:
+        fail(browser, "the page with --set %s=%s@0 failed" % (knob, value))
+    read_png(browser, "/flag.png", out("flag.png"))
+    # The page with the defaults, a frame of it, then the control changed as a learner does.
+    browser.open(page_url(server, lesson, still + flags))
     browser.wait_for("oglPage.controlsReady && oglPage.frameStatus().frame >= 1", args.timeout, "the page's controls")
-    # As a learner does: the control named after the knob, set and changed.
+    screenshot_now(browser, "/before.png", out("before.png"), args.timeout)
     how = browser.evaluate("""(function () {
         var c = document.getElementById('knob-' + %s), v = %s;
         if (!c) return 'no control';
@@ -148,25 +174,28 @@ def run_knob(args, browser, server):
         fail(browser, "--%s %s through the page's control: %s" % (knob, value, how))
     start = browser.evaluate("oglPage.frameStatus().frame")
     browser.wait_for("oglPage.frameStatus().frame >= %d" % (start + 3), args.timeout, "three more frames")
-    shot = "/web-knob.png"
-    browser.evaluate("oglPage.screenshot(%s)" % json.dumps(shot))
-    browser.wait_for("oglPage.stdout.some(function (l) { return l.indexOf('wrote %s') === 0; })" % shot, args.timeout,
-                     "the screenshot")
+    screenshot_now(browser, "/after.png", out("after.png"), args.timeout)
     stderr = browser.evaluate("oglPage.stderr")
     if any("GL error" in line for line in stderr):
         fail(browser, "stderr %s" % stderr)
-    png = os.path.join(args.out, name + ".web-knob.png")
-    read_png(browser, shot, png)
-    same, report = compare(args, os.path.join(args.golden, name + ".png"), png,
-                           os.path.join(args.out, name + ".web-knob.diff.png"))
-    print("knob --%s %s against %s: %s" % (knob, value, name, report))
+    same, report = strict(args, out("flag.png"), out("after.png"), out("flag-diff.png"))
+    print("after the control's change, against the page started with --set %s=%s@0: %s" % (knob, value, report))
+    if not same:
+        fail(browser, "the control's change does not give the picture the flag gives")
+    unchanged, report = strict(args, out("before.png"), out("after.png"), out("before-diff.png"))
+    print("against the frame before the change: %s" % report)
+    if unchanged:
+        fail(browser, "the picture did not change")
+    same, report = compare(args, os.path.join(args.golden, name + ".png"), out("after.png"), out("golden-diff.png"))
+    print("against tests/golden/%s.png (llvmpipe): %s" % (name, report))
     if not same:
         fail(browser, "after the control's change the picture is not tests/golden/%s.png" % name)
-    unchanged, report = compare(args, os.path.join(args.golden, base + ".png"), png,
-                                os.path.join(args.out, name + ".web-knob.base-diff.png"))
-    print("against the default %s: %s" % (base, report))
-    if unchanged:
-        fail(browser, "the picture is still the default's (%s) within the tolerance" % base)
+    if base == "-":  # no golden shows the defaults standing still (lesson 14's is at frame 30)
+        return
+    same, report = compare(args, os.path.join(args.golden, base + ".png"), out("before.png"), out("base-diff.png"))
+    print("before it, against tests/golden/%s.png: %s" % (base, report))
+    if not same:
+        fail(browser, "before the change the picture is not tests/golden/%s.png" % base)
 
 
 def run_fails(args, browser, server):
@@ -191,8 +220,12 @@ def run_missing(args, browser, server):
         var page;
         Object.defineProperty(window, 'Module', { configurable: true, get: function () { return page; },
             set: function (m) {
-                var own = m.onRuntimeInitialized;
-                m.onRuntimeInitialized = function () { FS.unlink(%s); if (own) own(); };
+                // emscripten's script assigns Module again (the same object): wrap it once.
+                if (m && !m.oglWithout) {
+                    var own = m.onRuntimeInitialized;
+                    m.oglWithout = true;
+                    m.onRuntimeInitialized = function () { FS.unlink(%s); if (own) own(); };
+                }
                 page = m;
             } });
     })();""" % json.dumps(path))
