@@ -446,7 +446,7 @@ void App::endFrame() {
     context_->present();
     // The frame's time includes the GPU's work: measured (--benchmark) or plotted (the overlay).
     // Without it a deferred renderer (llvmpipe) shows the CPU's few milliseconds of queuing.
-    if (options_.benchmark || uiShown_) glFinish();
+    if (options_.benchmark || uiShown_) context_->finish();
     if (options_.benchmark) {
         double now = clockSeconds();
         frameMs_.push_back((now - frameStart_) * 1000.0);

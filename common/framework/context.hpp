@@ -30,6 +30,8 @@ public:
     virtual bool headless() const = 0;
     // Ends a frame: swap and poll events in a window, resolve the samples headless.
     virtual void present() = 0;
+    // Waits until the GPU has done every command so far (the frame times of --benchmark).
+    virtual void finish();
     // False while there is nothing to draw into: a minimised or unmapped window, or a 0x0
     // framebuffer. Always true headless.
     virtual bool drawable() { return true; }

@@ -52,6 +52,16 @@ public:
         waitForBrowser(vsync ? 1 : 0);
         glfwPollEvents();
     }
+    // WebGL's glFinish returns at once (Chromium runs GL in another process); reading a pixel
+    // back waits for every command before it, so the frame's time includes the GPU's work.
+    void finish() override {
+        GLint read = 0;
+        glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);  // the canvas: RGBA8, whatever the lesson left bound
+        uint8_t pixel[4];
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+    }
     // A page has no ESC-to-quit: ESC gives the mouse back to the page (pointer lock).
     bool closeRequested() override { return false; }
     bool keyPressedOnce(int key) override {

@@ -7,6 +7,8 @@
 
 namespace ogl {
 
+void Context::finish() { glFinish(); }
+
 // Reads fbo's colour into rgba, top row first, restoring the state it touches.
 bool readFramebufferTopDown(GLuint fbo, bool backBuffer, int w, int h, std::vector<uint8_t>& rgba) {
     GLint read = 0, alignment = 0, rowLength = 0, packBuffer = 0, readBuffer = 0;
