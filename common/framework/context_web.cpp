@@ -8,6 +8,7 @@
 
 #include <cstdio>
 
+#include "context_glfw.hpp"
 #include "context_internal.hpp"
 
 namespace ogl {
@@ -24,29 +25,14 @@ EM_ASYNC_JS(void, waitForBrowser, (int vsync), {
     });
 });
 
-class WebContext : public Context {
+class WebContext : public GlfwContext {
 public:
-    GLFWwindow* window = nullptr;
-    int samples_ = 0;
     bool vsync = true;
-    bool keyWasDown[GLFW_KEY_LAST + 1] = {};
 
     ~WebContext() override {
         if (window) glfwDestroyWindow(window);
         glfwTerminate();
     }
-    unsigned int screenFramebuffer() const override { return 0; }
-    int width() const override {
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window, &w, &h);
-        return w;
-    }
-    int height() const override {
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window, &w, &h);
-        return h;
-    }
-    bool headless() const override { return false; }
     void present() override {
         glfwSwapBuffers(window);
         waitForBrowser(vsync ? 1 : 0);
@@ -64,19 +50,10 @@ public:
     }
     // A page has no ESC-to-quit: ESC gives the mouse back to the page (pointer lock).
     bool closeRequested() override { return false; }
-    bool keyPressedOnce(int key) override {
-        if (key < 0 || key > GLFW_KEY_LAST) return false;
-        bool down = glfwGetKey(window, key) == GLFW_PRESS;
-        bool pressed = down && !keyWasDown[key];
-        keyWasDown[key] = down;
-        return pressed;
-    }
     // WebGL resolves a multisampled canvas when it is read; call before present().
     bool readPixels(std::vector<uint8_t>& rgba) override {
         return readFramebufferTopDown(0, true, width(), height(), rgba);
     }
-    void* nativeWindow() override { return window; }
-    int samples() const override { return samples_; }
     std::string description() const override { return "web (WebGL 2 through emscripten's GLFW)"; }
 };
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "context_glfw.hpp"
 #include "context_internal.hpp"
 
 namespace ogl {
@@ -15,36 +16,19 @@ void onGlfwError(int code, const char* description) {
     std::fprintf(stderr, "GLFW error 0x%x: %s\n", code, description);
 }
 
-class WindowContext : public Context {
+class WindowContext : public GlfwContext {
 public:
-    GLFWwindow* window = nullptr;
-    int samples_ = 0;
-    bool keyWasDown[GLFW_KEY_LAST + 1] = {};
-
     ~WindowContext() override {
         if (window) glfwDestroyWindow(window);
         pinMesaDrivers();
         glfwTerminate();
     }
-    unsigned int screenFramebuffer() const override { return 0; }
-    int width() const override {
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window, &w, &h);
-        return w;
-    }
-    int height() const override {
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window, &w, &h);
-        return h;
-    }
-    bool headless() const override { return false; }
     void present() override {
         glfwSwapBuffers(window);
         glfwPollEvents();
     }
     bool drawable() override {
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window, &w, &h);
+        auto [w, h] = framebufferSize();
         // An iconified X11 window keeps its size but is unmapped (ICCCM); Windows makes it 0x0.
         return w > 0 && h > 0 && !glfwGetWindowAttrib(window, GLFW_ICONIFIED) &&
                glfwGetWindowAttrib(window, GLFW_VISIBLE);
@@ -52,13 +36,6 @@ public:
     void waitEvents(double seconds) override { glfwWaitEventsTimeout(seconds); }
     bool closeRequested() override {
         return glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS || glfwWindowShouldClose(window);
-    }
-    bool keyPressedOnce(int key) override {
-        if (key < 0 || key > GLFW_KEY_LAST) return false;
-        bool down = glfwGetKey(window, key) == GLFW_PRESS;
-        bool pressed = down && !keyWasDown[key];
-        keyWasDown[key] = down;
-        return pressed;
     }
     bool readPixels(std::vector<uint8_t>& rgba) override {
         int w = width(), h = height();
@@ -86,8 +63,6 @@ public:
         glDeleteRenderbuffers(1, &colour);
         return ok;
     }
-    void* nativeWindow() override { return window; }
-    int samples() const override { return samples_; }
     std::string description() const override { return "window (GLFW " + std::string(glfwGetVersionString()) + ")"; }
 };
 
