@@ -19,7 +19,7 @@ for preset in default asan; do
     ctest --preset "$preset" "$@"
     scripts/web.sh
     echo "test: running ctest --preset web (but the slowest cases, label web-slow)"
-    ctest --preset web -LE web-slow "$@"
+    ctest --preset web -LE web-slow --no-tests=ignore "$@"  # -L unit, say, selects no web test
   else
     # The render cases in a window add nothing under the sanitizers that their headless runs
     # and window_checks (which drive the window code) do not: they run in the default build only.
