@@ -108,7 +108,7 @@ App::App(int argc, char** argv, std::string title, std::vector<Knob> knobs, cons
     trackGLNames();  // from here on, every name handed out is one the leak check at exit looks at
     framesWanted_ = options_.frames > 0 ? options_.frames : options_.benchmark ? kBenchmarkFrames : (window ? 0 : 1);
     uiShown_ = options_.ui == 1 || (options_.ui == -1 && window && !web);  // the page shows what the overlay would
-    if (options_.benchmark || options_.stats || uiShown_ || web) passes_.enable(true);
+    if (passesTimed()) passes_.enable(true);
     realClock_ = window && !options_.dtGiven;
 
     resetGLErrorCount();
@@ -441,7 +441,7 @@ void App::endFrame() {
     }
     if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F1)) {
         uiShown_ = !uiShown_;
-        passes_.enable(uiShown_ || options_.stats || options_.benchmark || options_.backend == Backend::Web);
+        passes_.enable(passesTimed());
     }
     context_->present();
     // The frame's time includes the GPU's work: measured (--benchmark) or plotted (the overlay).
@@ -472,6 +472,11 @@ void App::drawOverlay() {
     auto pass = this->pass("ui");
     glBindFramebuffer(GL_FRAMEBUFFER, context_->screenFramebuffer());
     overlay_.draw(*this, width(), height(), deltaTime_, options_.verbose);
+}
+
+// Who reads the passes' times: --benchmark, --stats, the overlay, and the web page's table.
+bool App::passesTimed() const {
+    return options_.benchmark || options_.stats || uiShown_ || options_.backend == Backend::Web;
 }
 
 void App::showValue(const std::string& label, const std::string& text) {

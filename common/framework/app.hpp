@@ -122,6 +122,7 @@ public:
 
 private:
     int checkedExitCode();
+    bool passesTimed() const;
     void endFrame();
     void drawOverlay();
     void applyKnobChanges();
