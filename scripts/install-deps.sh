@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake make g++ clang libclang-rt-14-dev pkg-config
-  libglfw3-dev libglew-dev libglm-dev
+  libglfw3-dev libx11-dev libglew-dev libglm-dev
   libegl-dev libgl1-mesa-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev
   libstb-dev libtinyobjloader-dev libassimp-dev fonts-dejavu-core libimgui-dev
   libgtest-dev googletest libbenchmark-dev

@@ -2,7 +2,10 @@
 """Every lesson and variant with --benchmark at one size, in one go: a table of the median frame
 time and each pass's CPU/GPU time, and lesson 16's full/simple ratio. With --baseline, the same
 runs of another build (an older commit built beside this one) interleaved with ours, and the
-ratio of the two. It asserts nothing; scripts/bench-lessons.sh runs it.
+ratio of the two. With --window, each in a window (the X display of scripts/bench-lessons.sh's
+Xvfb) with --ui off --vsync off --msaa 0, interleaved with the text's bare loop of the same
+lesson where bench/bare_loops has one (lessons 1-4, 18's billboards), and the ratio to it. It
+asserts nothing; scripts/bench-lessons.sh runs it.
 """
 import argparse
 import json
@@ -48,6 +51,10 @@ CASES = [
 ]
 
 
+# The floor of a case in a window: bench/bare_loops' --loop, the text's loop without ogl::App.
+FLOORS = {"01 window": "01", "02 red triangle": "02", "03 matrices": "03", "04 colored cube": "04",
+          "18 billboards": "18"}
+
 _help = {}
 
 
@@ -74,12 +81,26 @@ def known_flags(exe, flags):
 
 def run(build, lesson, flags, args, ours):
     exe = os.path.join(build, lesson, lesson)
-    cmd = [exe, "--backend", args.backend, "--benchmark", "--size", args.size] + known_flags(exe, flags)
+    cmd = [exe, "--backend", "window" if args.window else args.backend, "--benchmark", "--size", args.size]
+    cmd += known_flags(exe, flags)
+    if args.window:
+        cmd += ["--ui", "off", "--vsync", "off", "--msaa", "0"]
     if not any(f == "--frames" for f in flags):
         cmd += ["--frames", str(args.frames), "--warmup", str(args.warmup)]
     if args.original_filter and ours and samples_textures(exe):
         cmd += ["--texture-filter", "nearest-mipmap-linear"]
     env = dict(os.environ, LIBGL_ALWAYS_SOFTWARE="1") if args.software else dict(os.environ)
+    return run_json(cmd, env)
+
+
+def run_floor(build, loop, args):
+    cmd = [os.path.join(build, "bench", "bare_loops"), "--loop", loop, "--size", args.size,
+           "--frames", str(args.frames), "--warmup", str(args.warmup), "--msaa", "0"]
+    return run_json(cmd, dict(os.environ))
+
+
+def run_json(cmd, env):
+    """The program's last stdout line, its --benchmark JSON."""
     out = subprocess.run(cmd, capture_output=True, text=True, env=env)
     line = out.stdout.strip().splitlines()[-1] if out.returncode == 0 and out.stdout.strip() else ""
     if not line.startswith("{"):
@@ -99,41 +120,56 @@ def main():
     p.add_argument("--software", action="store_true", help="LIBGL_ALWAYS_SOFTWARE=1 (llvmpipe)")
     p.add_argument("--original-filter", action="store_true",
                    help="ours with --texture-filter nearest-mipmap-linear, the original's (the baseline as built)")
+    p.add_argument("--window", action="store_true",
+                   help="in a window (needs DISPLAY), with the bare loops' floors beside lessons 1-4 and 18's billboards")
     p.add_argument("--only", help="comma-separated case names (substrings)")
     p.add_argument("--out", default="out/bench", help="folder for lessons.md and lessons.json")
     args = p.parse_args()
 
+    if args.window and not os.environ.get("DISPLAY"):
+        sys.exit("bench-lessons: --window needs an X display (scripts/bench-lessons.sh starts Xvfb)")
     cases = [c for c in CASES if not args.only or any(o in c[0] for o in args.only.split(","))]
     rows = []
     started = time.time()
     for name, lesson, flags in cases:
-        ours, base = [], []
+        ours, base, floor = [], [], []
+        loop = FLOORS.get(name) if args.window else None
         for _ in range(args.runs):  # interleaved, so both see the same machine
             ours.append(run(args.build, lesson, flags, args, True))
             if args.baseline:
                 base.append(run(args.baseline, lesson, flags, args, False))
+            if loop:
+                floor.append(run_floor(args.build, loop, args))
         pick = lambda results: sorted(results, key=lambda d: d["frame_ms"]["median"])[len(results) // 2]
-        row = {"name": name, "ours": pick(ours), "base": pick(base) if base else None}
+        row = {"name": name, "ours": pick(ours), "base": pick(base) if base else None,
+               "floor": pick(floor) if floor else None}
         rows.append(row)
         ratio = f", baseline {row['base']['frame_ms']['median']:.2f} ms" if base else ""
+        ratio += f", bare loop {row['floor']['frame_ms']['median']:.3f} ms" if floor else ""
         print(f"bench-lessons: {name}: {row['ours']['frame_ms']['median']:.2f} ms{ratio} "
               f"({time.time() - started:.0f} s)", flush=True)
 
     renderer = rows[0]["ours"]["renderer"] if rows else "?"
-    lines = [f"Renderer: {renderer}; {args.size}, backend {args.backend}, median frame time (glFinish each frame) "
+    where = "in a window (--ui off --vsync off --msaa 0)" if args.window else f"backend {args.backend}"
+    lines = [f"Renderer: {renderer}; {args.size}, {where}, median frame time (glFinish each frame) "
              f"of {args.frames - args.warmup} frames after {args.warmup} (lesson 18's fountain: frames 331-480)"
              + (", ours with --texture-filter nearest-mipmap-linear" if args.original_filter else "") + ".", ""]
-    header = "| lesson | ms/frame |" + (" baseline ms | ours / baseline |" if args.baseline else "") + " passes (cpu/gpu ms) |"
+    header = ("| lesson | ms/frame |" + (" baseline ms | ours / baseline |" if args.baseline else "")
+              + (" bare loop ms | ours / bare loop |" if args.window else "") + " passes (cpu/gpu ms) |")
     lines += [header, "|" + "---|" * (header.count("|") - 1)]
     for r in rows:
         o = r["ours"]
         passes = ", ".join(f"{k} {v['cpu_ms']:.2f}/{'-' if v['gpu_ms'] is None else format(v['gpu_ms'], '.2f')}"
                            + (f" ({v['fragments']:,} fragments)" if "fragments" in v else "")
                            for k, v in o["passes"].items())
-        cells = [r["name"], f"{o['frame_ms']['median']:.2f}"]
+        ms = o['frame_ms']['median']
+        cells = [r["name"], f"{ms:.3f}" if ms < 10 else f"{ms:.2f}"]
         if args.baseline:
             b = r["base"]["frame_ms"]["median"]
             cells += [f"{b:.2f}", f"{o['frame_ms']['median'] / b:.2f}"]
+        if args.window:
+            f = r["floor"]["frame_ms"]["median"] if r["floor"] else None
+            cells += [f"{f:.3f}", f"{o['frame_ms']['median'] / f:.3f}"] if f else ["", ""]
         cells.append(passes)
         lines.append("| " + " | ".join(cells) + " |")
     full = next((r for r in rows if r["name"] == "16 shadows (full)"), None)

@@ -260,17 +260,29 @@ bool App::set(const std::string& name, const std::string& value, std::string* er
 
 // At a frame's start: the --set changes due now, then those asked for since the last frame, in
 // order. A knob is "changed" when its value differs from the last frame's.
+// Only the knobs set this frame are looked at: most frames set none, and copying every knob's
+// value to compare was a lesson's largest piece of the App's work in a frame (issue 25).
 void App::applyKnobChanges() {
     changedKnobs_.clear();
-    std::map<std::string, std::string> before = options_.knobs;
+    std::vector<std::pair<std::string, std::string>> before;  // each knob set this frame, its value before
+    auto set = [&](const std::string& name, const std::string& value) {
+        std::string& current = options_.knobs[name];
+        if (std::none_of(before.begin(), before.end(), [&](const auto& b) { return b.first == name; }))
+            before.emplace_back(name, current);
+        current = value;
+    };
     for (const ScheduledSet& s : options_.sets)
-        if (s.frame == frameIndex_) options_.knobs[s.name] = s.value;
-    for (const auto& [name, value] : pendingSets_) options_.knobs[name] = value;
+        if (s.frame == frameIndex_) set(s.name, s.value);
+    for (const auto& [name, value] : pendingSets_) set(name, value);
     pendingSets_.clear();
-    for (const auto& [name, value] : options_.knobs)
-        if (before[name] != value) {
+    if (before.empty()) return;
+    std::sort(before.begin(), before.end());  // --verbose lists them by name
+    for (const auto& [name, value] : before)
+        if (options_.knobs[name] != value) {
             changedKnobs_.insert(name);
-            if (options_.verbose) std::printf("%s: frame %d: --%s %s\n", name_.c_str(), frameIndex_, name.c_str(), value.c_str());
+            if (options_.verbose)
+                std::printf("%s: frame %d: --%s %s\n", name_.c_str(), frameIndex_, name.c_str(),
+                            options_.knobs[name].c_str());
         }
 }
 

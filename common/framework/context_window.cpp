@@ -5,9 +5,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <tuple>
 
 #include "context_glfw.hpp"
 #include "context_internal.hpp"
+#include "mapwatch_x11.hpp"
 
 namespace ogl {
 namespace {
@@ -16,23 +18,41 @@ void onGlfwError(int code, const char* description) {
     std::fprintf(stderr, "GLFW error 0x%x: %s\n", code, description);
 }
 
+class WindowContext;
+WindowContext* g_context = nullptr;  // GLFW's callbacks reach it here: one window a process
+
+// The framebuffer's size and whether the window can be seen are kept from GLFW's callbacks
+// (and the map watch), not asked each frame: under X11 each glfwGetFramebufferSize or
+// glfwGetWindowAttrib is a round trip to the server, and five a frame made lesson 1's window
+// frame 0.2 ms slower than the text's bare loop (issue 25).
 class WindowContext : public GlfwContext {
 public:
     ~WindowContext() override {
+        g_context = nullptr;
         if (window) glfwDestroyWindow(window);
         pinMesaDrivers();
         glfwTerminate();
     }
+    void listen() {
+        g_context = this;
+        std::tie(width_, height_) = framebufferSize();
+        iconified_ = glfwGetWindowAttrib(window, GLFW_ICONIFIED);
+        mapWatch_.start(window);
+        glfwSetFramebufferSizeCallback(window, [](GLFWwindow*, int w, int h) {
+            if (g_context) g_context->width_ = w, g_context->height_ = h;
+        });
+        glfwSetWindowIconifyCallback(window, [](GLFWwindow*, int iconified) {
+            if (g_context) g_context->iconified_ = iconified == GLFW_TRUE;
+        });
+    }
+    int width() const override { return width_; }
+    int height() const override { return height_; }
     void present() override {
         glfwSwapBuffers(window);
         glfwPollEvents();
     }
-    bool drawable() override {
-        auto [w, h] = framebufferSize();
-        // An iconified X11 window keeps its size but is unmapped (ICCCM); Windows makes it 0x0.
-        return w > 0 && h > 0 && !glfwGetWindowAttrib(window, GLFW_ICONIFIED) &&
-               glfwGetWindowAttrib(window, GLFW_VISIBLE);
-    }
+    // An iconified X11 window keeps its size but is unmapped (ICCCM); Windows makes it 0x0.
+    bool drawable() override { return width_ > 0 && height_ > 0 && !iconified_ && mapWatch_.mapped(); }
     void waitEvents(double seconds) override { glfwWaitEventsTimeout(seconds); }
     bool closeRequested() override {
         return glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS || glfwWindowShouldClose(window);
@@ -64,6 +84,11 @@ public:
         return ok;
     }
     std::string description() const override { return "window (GLFW " + std::string(glfwGetVersionString()) + ")"; }
+
+private:
+    int width_ = 0, height_ = 0;
+    bool iconified_ = false;
+    MapWatch mapWatch_;
 };
 
 }  // namespace
@@ -94,6 +119,7 @@ std::unique_ptr<Context> createWindowContext(const ContextConfig& config, std::s
     c->samples_ = config.samples;
     // The text's glfwEnable(GLFW_STICKY_KEYS): a press between two polls is not lost.
     glfwSetInputMode(c->window, GLFW_STICKY_KEYS, GLFW_TRUE);
+    c->listen();
     if (!loadGL(false, config.gpu, error)) return nullptr;
     GLint actual = 0;  // what the window really got, which may differ from the hint
     glGetIntegerv(GL_SAMPLES, &actual);
