@@ -37,6 +37,7 @@ struct Options {
 
 const char* kUsage =
     "usage: bare_loops --loop 01|02|03|04|18 [--size WxH] [--frames N] [--warmup W] [--msaa N] [--screenshot F.png]\n"
+    "       [--backend window]\n"
     "  the text's loop of that lesson (18: the health bar over lesson 4's cube), no ogl::App,\n"
     "  in a window without vsync; prints its frame times as one JSON line\n";
 
@@ -56,6 +57,8 @@ bool parse(int argc, char** argv, Options& o) {
         if (a == "--loop" && v) {
             o.loop = v;
             ++i;
+        } else if (a == "--backend" && v && std::string(v) == "window") {
+            ++i;  // the lessons' flag, so that a script runs both alike: a bare loop has a window only
         } else if (a == "--screenshot" && v) {
             o.screenshot = v;
             ++i;

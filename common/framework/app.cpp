@@ -161,6 +161,9 @@ void App::printBenchmark() const {
     json += ",\"frame_ms\":{\"median\":" + jsonNumber(percentile(timed, 0.5)) +
             ",\"p95\":" + jsonNumber(percentile(timed, 0.95)) + ",\"min\":" + jsonNumber(percentile(timed, 0)) +
             ",\"max\":" + jsonNumber(percentile(timed, 1)) + "}";
+    std::vector<double> app(appMs_.begin() + std::min<size_t>(size_t(warmup), appMs_.size()), appMs_.end());
+    json += ",\"app_ms\":{\"median\":" + jsonNumber(percentile(app, 0.5)) +
+            ",\"p95\":" + jsonNumber(percentile(app, 0.95)) + "}";
     json += ",\"passes\":{";
     bool first = true;
     for (const PassTimer::PassStats& p : passes_.passes()) {
@@ -361,6 +364,8 @@ int App::checkedExitCode() {
 
 bool App::frame() {
     if (!context_) return false;
+    const double entered = clockSeconds();
+    notAppS_ = 0;
     if (frameIndex_ >= 0) endFrame();
     if (stop_) return false;
     if (!waitUntilDrawable()) return false;
@@ -387,7 +392,19 @@ bool App::frame() {
     frameHeight_ = h;
     glBindFramebuffer(GL_FRAMEBUFFER, context_->screenFramebuffer());
     glViewport(0, 0, w, h);
+    // The App's own work between two frames of the lesson: what frame() took, less the swap,
+    // the poll and glFinish (a bare loop has them too), the overlay (a pass of its own), the
+    // lesson's end-of-frame work and screenshots.
+    if (options_.benchmark && frameIndex_ > 0) appMs_.push_back((clockSeconds() - entered - notAppS_) * 1000.0);
     return true;
+}
+
+// Runs work, and counts its time as not the App's own (app_ms of --benchmark).
+template <typename F>
+void App::notApp(F&& work) {
+    const double start = clockSeconds();
+    work();
+    notAppS_ += clockSeconds() - start;
 }
 
 // A minimised window (or a 0x0 framebuffer) draws nothing: the loop waits here, the clock
@@ -395,6 +412,11 @@ bool App::frame() {
 bool App::waitUntilDrawable() {
     if (context_->drawable()) return true;
     double pausedAt = clockSeconds();
+    struct CountPause {  // the wait is not the App's work
+        App& app;
+        double since;
+        ~CountPause() { app.notAppS_ += clockSeconds() - since; }
+    } countPause{*this, pausedAt};
     if (options_.verbose) std::printf("%s: window minimised, waiting\n", name_.c_str());
     std::fflush(stdout);
     while (!context_->drawable()) {
@@ -438,27 +460,32 @@ void App::removeEndOfFrame(int id) {
 
 void App::endFrame() {
     passes_.end();  // a pass left open by the last statement of the loop
-    for (size_t i = 0; i < endOfFrame_.size(); ++i) endOfFrame_[i].second();
-    if (uiShown_) drawOverlay();
+    notApp([&] {
+        for (size_t i = 0; i < endOfFrame_.size(); ++i) endOfFrame_[i].second();
+        if (uiShown_) drawOverlay();
+    });
     shownValues_.clear();
     checkGLErrors();
     bool last = (framesWanted_ > 0 && frameIndex_ + 1 >= framesWanted_) || context_->closeRequested();
-    if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F12)) {
-        saveScreenshot(name_ + "-" + std::to_string(frameIndex_) + ".png");  // in the working folder
-    }
-    if (last && !options_.screenshot.empty()) saveScreenshot(options_.screenshot);
-    if (!requestedScreenshot_.empty()) {
-        saveScreenshot(requestedScreenshot_);
-        requestedScreenshot_.clear();
-    }
+    notApp([&] {
+        if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F12))
+            saveScreenshot(name_ + "-" + std::to_string(frameIndex_) + ".png");  // in the working folder
+        if (last && !options_.screenshot.empty()) saveScreenshot(options_.screenshot);
+        if (!requestedScreenshot_.empty()) {
+            saveScreenshot(requestedScreenshot_);
+            requestedScreenshot_.clear();
+        }
+    });
     if (!context_->headless() && context_->keyPressedOnce(GLFW_KEY_F1)) {
         uiShown_ = !uiShown_;
         passes_.enable(passesTimed());
     }
-    context_->present();
-    // The frame's time includes the GPU's work: measured (--benchmark) or plotted (the overlay).
-    // Without it a deferred renderer (llvmpipe) shows the CPU's few milliseconds of queuing.
-    if (options_.benchmark || uiShown_) context_->finish();
+    notApp([&] {
+        context_->present();
+        // The frame's time includes the GPU's work: measured (--benchmark) or plotted (the overlay).
+        // Without it a deferred renderer (llvmpipe) shows the CPU's few milliseconds of queuing.
+        if (options_.benchmark || uiShown_) context_->finish();
+    });
     if (options_.benchmark) {
         double now = clockSeconds();
         frameMs_.push_back((now - frameStart_) * 1000.0);

@@ -38,6 +38,10 @@ bool MapWatch::start(GLFWwindow* window) {
 
 bool MapWatch::mapped() {
     if (!display_) return window_ && glfwGetWindowAttrib(window_, GLFW_VISIBLE);
+    // Reading the connection is a system call or two (3 us a frame here, 1 % of lesson 1's
+    // window frame): while shown, read it every 8th call, so an unmap stops the drawing within 8
+    // frames; while hidden, at every call (the App's wait asks 10 times a second).
+    if (mapped_ && ++calls_ % 8 != 0) return true;
     Display* display = static_cast<Display*>(display_);
     while (XPending(display) > 0) {
         XEvent event;

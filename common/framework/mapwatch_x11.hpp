@@ -17,7 +17,8 @@ public:
     // False when the window is not an X11 one or the display cannot be opened a second time;
     // then mapped() asks GLFW each time.
     bool start(GLFWwindow* window);
-    // Reads the events that came since the last call (no round trip: a read of what is queued).
+    // Reads the events that came since it last read them (no round trip: a read of what is
+    // queued), every 8th call while the window is mapped.
     bool mapped();
 
 private:
@@ -25,6 +26,7 @@ private:
     void* display_ = nullptr;  // Display*, kept out of this header: Xlib's macros (None, Bool...) leak
     unsigned long xwindow_ = 0;
     bool mapped_ = true;
+    unsigned calls_ = 0;
 };
 
 }  // namespace ogl

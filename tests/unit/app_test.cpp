@@ -153,6 +153,14 @@ TEST(App, BenchmarkPrintsOneJsonLineWithThePassesThatRan) {
                             "\"p95\":", "\"always\":{\"cpu_ms\":", "\"frames\":4}", "\"once\":{\"cpu_ms\":",
                             "\"frames\":1}", "\"settings\":{\"msaa\":0,\"mode\":\"b\"}"})
         EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+    // The App's own work between frames: a part of the frame, never more.
+    auto number = [&](const std::string& key) {
+        size_t at = json.find(key);
+        return at == std::string::npos ? -1.0 : std::strtod(json.c_str() + at + key.size(), nullptr);
+    };
+    double app = number("\"app_ms\":{\"median\":"), frame = number("\"frame_ms\":{\"median\":");
+    EXPECT_GE(app, 0.0) << json;
+    EXPECT_LT(app, frame) << json;
 }
 
 TEST(App, BenchmarkWithoutFramesEndsStdoutWithItsJsonLine) {

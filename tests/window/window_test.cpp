@@ -347,6 +347,45 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<ResizeCase>& info) { return info.param.name; });
 
 // ---------------------------------------------------------------------------------------------
+// The floors of scripts/bench-lessons.sh --window (bench/bare_loops): each of the text's bare
+// loops draws its lesson's picture, so that a lesson's time over its loop's is the App's and
+// nothing the lesson draws differently.
+
+struct FloorCase {
+    std::string loop, lesson, flags;
+};
+
+void PrintTo(const FloorCase& c, std::ostream* os) { *os << c.loop; }
+
+class BareLoop : public ::testing::TestWithParam<FloorCase> {};
+
+TEST_P(BareLoop, DrawsItsLessonsPicture) {
+    const FloorCase& c = GetParam();
+    Session s;
+    ASSERT_TRUE(s.x.ok());
+    WindowLesson bare(s.x, std::string(OGL_BUILD_DIR) + "/bench/bare_loops",
+                      "--loop " + c.loop + " --size 512x384 --frames 40 --warmup 30 --screenshot bare.png", s.dir);
+    ASSERT_EQ(bare.waitExit(), 0) << bare.log();
+    EXPECT_NE(bare.log().find("\"frame_ms\":{\"median\":"), std::string::npos) << bare.log();
+    WindowLesson lesson(s.x, lessonPath(c.lesson),
+                        windowFlags(std::string("--frames 40 --dt ") + kDt + " --screenshot final.png " + c.flags), s.dir);
+    ASSERT_EQ(lesson.waitExit(), 0) << lesson.log();
+    ogl::Image floor = load(s.dir + "/bare.png");
+    EXPECT_TRUE(sameWithinGoldenTolerance(floor, load(s.dir + "/final.png")));
+    if (c.loop != "01") {
+        EXPECT_GT(coveredPixels(floor), 1000u) << "the loop drew nothing";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Floors, BareLoop,
+                         ::testing::Values(FloorCase{"01", "tutorial01_window", ""},
+                                           FloorCase{"02", "tutorial02_red_triangle", ""},
+                                           FloorCase{"03", "tutorial03_matrices", ""},
+                                           FloorCase{"04", "tutorial04_colored_cube", ""},
+                                           FloorCase{"18", "tutorial18_particles", "--variant billboards"}),
+                         [](const ::testing::TestParamInfo<FloorCase>& info) { return "loop" + info.param.loop; });
+
+// ---------------------------------------------------------------------------------------------
 // The window's defaults: 4x MSAA on every lesson (its F12 picture resolved as the window shows
 // it), vsync on unless measuring.
 
