@@ -150,14 +150,20 @@ static std::string jsonNumber(double v) {
 // The one JSON line of --benchmark (DESIGN §7): medians over the timed frames, in ms.
 void App::printBenchmark() const {
     int warmup = options_.warmup;
-    std::vector<double> timed(frameMs_.begin() + std::min<size_t>(size_t(warmup), frameMs_.size()), frameMs_.end());
+    // The frame times of the frames without GPU timer queries (all of them when there are none).
+    std::vector<double> timed, all;
+    for (size_t i = std::min<size_t>(size_t(warmup), frameMs_.size()); i < frameMs_.size(); ++i) {
+        all.push_back(frameMs_[i].first);
+        if (!frameMs_[i].second) timed.push_back(frameMs_[i].first);
+    }
+    if (timed.empty()) timed = all;
     const GLubyte* renderer = glGetString(GL_RENDERER);
     std::string json = "{\"lesson\":" + jsonString(name_);
     json += ",\"variant\":" + jsonString(hasKnob("variant") ? knob("variant") : "");
     json += ",\"backend\":" + jsonString(backendName(options_.backend));
     json += ",\"renderer\":" + jsonString(renderer ? reinterpret_cast<const char*>(renderer) : "?");
     json += ",\"size\":[" + std::to_string(width()) + "," + std::to_string(height()) + "]";
-    json += ",\"frames\":" + std::to_string(timed.size()) + ",\"warmup\":" + std::to_string(warmup);
+    json += ",\"frames\":" + std::to_string(all.size()) + ",\"warmup\":" + std::to_string(warmup);
     json += ",\"frame_ms\":{\"median\":" + jsonNumber(percentile(timed, 0.5)) +
             ",\"p95\":" + jsonNumber(percentile(timed, 0.95)) + ",\"min\":" + jsonNumber(percentile(timed, 0)) +
             ",\"max\":" + jsonNumber(percentile(timed, 1)) + "}";
@@ -373,6 +379,8 @@ bool App::frame() {
     applyKnobChanges();
     setGLErrorFrame(frameIndex_);
     passes_.beginFrame(frameIndex_);
+    gpuTimedThisFrame_ = gpuTimedFrame(frameIndex_);
+    passes_.timeGpuThisFrame(gpuTimedThisFrame_);
     double now = clockSeconds();
     if (frameIndex_ > 0) {
         recentFrameMs_.push_back((now - lastFrameStart_) * 1000.0);
@@ -488,7 +496,7 @@ void App::endFrame() {
     });
     if (options_.benchmark) {
         double now = clockSeconds();
-        frameMs_.push_back((now - frameStart_) * 1000.0);
+        frameMs_.emplace_back((now - frameStart_) * 1000.0, gpuTimedThisFrame_);
         frameStart_ = now;
     }
     checkGLErrors();
@@ -511,6 +519,15 @@ void App::drawOverlay() {
     auto pass = this->pass("ui");
     glBindFramebuffer(GL_FRAMEBUFFER, context_->screenFramebuffer());
     overlay_.draw(*this, width(), height(), deltaTime_, options_.verbose);
+}
+
+// --benchmark alone times the passes on the GPU every other frame and the frames between: a
+// timer query costs llvmpipe 20-30 us (it visits every tile), 5 % of lesson 1's window frame,
+// which the bare loop it is compared with does not pay (issue 25). --stats, the overlay and the
+// page show every frame's GPU times.
+bool App::gpuTimedFrame(int frame) const {
+    if (!options_.benchmark || options_.stats || uiShown_ || options_.backend == Backend::Web) return true;
+    return (frame - options_.warmup) % 2 == 0;  // the first timed frame has them: it may be the only one
 }
 
 // Who reads the passes' times: --benchmark, --stats, the overlay, and the web page's table.

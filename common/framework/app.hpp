@@ -139,11 +139,13 @@ private:
     PassTimer passes_;
     std::vector<std::pair<int, std::function<void()>>> endOfFrame_;
     int nextEndOfFrameId_ = 1;
-    std::vector<double> frameMs_;  // wall time of every frame, with --benchmark
+    std::vector<std::pair<double, bool>> frameMs_;  // wall time of every frame, with --benchmark; GPU-timed?
     std::vector<double> appMs_;    // the App's own work between two frames, with --benchmark
     double notAppS_ = 0;           // this frame() call's time that was not the App's own
     template <typename F>
     void notApp(F&& work);
+    bool gpuTimedFrame(int frame) const;
+    bool gpuTimedThisFrame_ = true;
     double frameStart_ = 0;
     int nextStatsFrame_ = 0;
     std::unique_ptr<Context> context_;

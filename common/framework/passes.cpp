@@ -63,7 +63,7 @@ void PassTimer::begin(const char* name, bool countFragments) {
     s.frame = frame_;
     s.startMs = nowMs();
     passes_[index].samples.push_back(s);
-    openTimed_ = gpuTimersAvailable();
+    openTimed_ = gpuThisFrame_ && gpuTimersAvailable();
     openCounts_ = openCounts_ && openTimed_ && fragmentCountsAvailable();
     if (openTimed_) {
         GLuint query = takeQuery(freeQueries_), samples = openCounts_ ? takeQuery(freeSampleQueries_) : 0;

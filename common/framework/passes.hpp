@@ -26,6 +26,8 @@ public:
     ~PassTimer();
     void enable(bool on) { enabled_ = on; }
     bool enabled() const { return enabled_; }
+    // Whether this frame's passes get GPU timer queries (their CPU times are always taken).
+    void timeGpuThisFrame(bool on) { gpuThisFrame_ = on; }
 
     void beginFrame(int frame);
     // countFragments: also count the samples the pass's draws produce (GL_SAMPLES_PASSED).
@@ -52,6 +54,7 @@ private:
     // A query object keeps the target it was first used with: one pool for each.
     unsigned int takeQuery(std::vector<unsigned int>& pool);
     bool enabled_ = false;
+    bool gpuThisFrame_ = true;
     int rejected_ = 0;
     int frame_ = 0;
     int open_ = -1;  // index into passes_ of the pass now open, -1 if none
