@@ -17,7 +17,9 @@ import time
 
 # name, lesson, flags. Lesson 16 as the speed issue compares it with the original: the start pose
 # with the original's settings (poisson4, fixed bias, back faces culled), and simple; lesson 18's
-# fountain timed over frames 331-480, when about 48,000 particles are alive. Lesson 16 draws its
+# fountain timed over frames 331-480, when about 48,000 particles are alive (with --dt 1/60, the
+# headless default, also in a window, whose clock is otherwise the real one: a frame of ~100 ms
+# would spawn 16 ms worth of particles, and a third as many would be alive). Lesson 16 draws its
 # map every frame as the original does (and once, its default for the static room, in a row of its
 # own); a build without --shadow-update draws it every frame anyway (flags a lesson lacks are left out).
 CASES = [
@@ -47,7 +49,8 @@ CASES = [
     ("16 shadows (full, map on change)", "tutorial16_shadowmaps", ["--filter", "poisson4", "--bias", "fixed", "--cull", "back"]),
     ("17 rotations", "tutorial17_rotations", []),
     ("18 billboards", "tutorial18_particles", ["--variant", "billboards"]),
-    ("18 particles (frames 331-480)", "tutorial18_particles", ["--frames", "480", "--warmup", "330"]),
+    ("18 particles (frames 331-480)", "tutorial18_particles",
+     ["--frames", "480", "--warmup", "330", "--dt", "0.016666666666666666"]),
 ]
 
 
@@ -113,7 +116,8 @@ def main():
     p.add_argument("--build", default="build")
     p.add_argument("--baseline", help="another build folder to time beside ours (same flags)")
     p.add_argument("--size", default="1024x768")
-    p.add_argument("--frames", type=int, default=330)
+    p.add_argument("--frames", type=int, help="frames a run (default 330; 1030 with --window, whose small "
+                   "lessons take under a millisecond a frame and are compared within a few percent)")
     p.add_argument("--warmup", type=int, default=30)
     p.add_argument("--runs", type=int, default=1, help="runs of each case (the median is kept)")
     p.add_argument("--backend", default="egl")
@@ -126,6 +130,8 @@ def main():
     p.add_argument("--out", default="out/bench", help="folder for lessons.md and lessons.json")
     args = p.parse_args()
 
+    if args.frames is None:
+        args.frames = 1030 if args.window else 330
     if args.window and not os.environ.get("DISPLAY"):
         sys.exit("bench-lessons: --window needs an X display (scripts/bench-lessons.sh starts Xvfb)")
     cases = [c for c in CASES if not args.only or any(o in c[0] for o in args.only.split(","))]
@@ -134,12 +140,14 @@ def main():
     for name, lesson, flags in cases:
         ours, base, floor = [], [], []
         loop = FLOORS.get(name) if args.window else None
-        for _ in range(args.runs):  # interleaved, so both see the same machine
-            ours.append(run(args.build, lesson, flags, args, True))
+        for i in range(args.runs):  # interleaved, so all see the same machine; each first in turn
+            runs = [lambda: ours.append(run(args.build, lesson, flags, args, True))]
             if args.baseline:
-                base.append(run(args.baseline, lesson, flags, args, False))
+                runs.append(lambda: base.append(run(args.baseline, lesson, flags, args, False)))
             if loop:
-                floor.append(run_floor(args.build, loop, args))
+                runs.append(lambda: floor.append(run_floor(args.build, loop, args)))
+            for k in range(len(runs)):
+                runs[(i + k) % len(runs)]()
         pick = lambda results: sorted(results, key=lambda d: d["frame_ms"]["median"])[len(results) // 2]
         row = {"name": name, "ours": pick(ours), "base": pick(base) if base else None,
                "floor": pick(floor) if floor else None}
