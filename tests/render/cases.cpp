@@ -1,19 +1,45 @@
 #include "cases.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 
 #include "common/framework/args.hpp"
 #include "run_command.hpp"
+
+// The lesson's --list-knobs, kept in the build folder until the lesson is rebuilt: every test
+// process reads the cases as it starts (to name its tests), and asking the 20 lessons each time
+// took 1.6 s a process, some 700 processes a test run.
+static std::string listKnobs(const std::string& buildDir, const std::string& lesson) {
+    namespace fs = std::filesystem;
+    const fs::path exe = fs::path(buildDir) / lesson / lesson;
+    const fs::path kept = fs::path(buildDir) / "tests" / "knob-lists" / (lesson + ".txt");
+    std::error_code error;
+    const auto built = fs::last_write_time(exe, error);
+    if (!error && fs::exists(kept) && fs::last_write_time(kept, error) >= built && !error) {
+        std::ifstream in(kept);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    LessonRun run = runCommand(exe.string() + " --list-knobs");
+    if (run.exitCode == 0) {  // written whole, then renamed: processes started together may race
+        fs::create_directories(kept.parent_path(), error);
+        const fs::path part = kept.string() + "." + std::to_string(::getpid());
+        std::ofstream(part) << run.output;
+        fs::rename(part, kept, error);
+    }
+    return run.output;
+}
 
 // "--name default" for each knob of the lesson (its --list-knobs).
 static const std::set<std::string>& knobDefaults(const std::string& buildDir, const std::string& lesson) {
     static std::map<std::string, std::set<std::string>> cache;
     auto [it, fresh] = cache.try_emplace(lesson);
     if (!fresh) return it->second;
-    for (const ogl::KnobListing& k :
-         ogl::parseKnobList(runCommand(buildDir + "/" + lesson + "/" + lesson + " --list-knobs").output))
+    for (const ogl::KnobListing& k : ogl::parseKnobList(listKnobs(buildDir, lesson)))
         it->second.insert(k.kind == "flag" ? "--" + k.name + (k.defaultValue == "on" ? "" : " off")
                                            : "--" + k.name + " " + k.defaultValue);
     return it->second;
