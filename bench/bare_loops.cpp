@@ -22,6 +22,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/framework/context_internal.hpp"  // pinMesaDrivers
 #include "common/framework/cube.hpp"
 #include "common/framework/image.hpp"
 #include "common/framework/resources.hpp"
@@ -308,6 +309,7 @@ int main(int argc, char** argv) {
     glDeleteProgram(programID);
     glDeleteProgram(billboardProgram);
     glDeleteVertexArrays(1, &VertexArrayID);
+    ogl::pinMesaDrivers();  // as the lessons' window does: LeakSanitizer then names Mesa's allocations
     glfwTerminate();
     if (error != GL_NO_ERROR || frameMs.empty()) {
         std::fprintf(stderr, "bare_loops: %s\n", frameMs.empty() ? "the window closed early" : "a GL error");
