@@ -22,7 +22,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/framework/context_internal.hpp"  // pinMesaDrivers
+#include "common/framework/context_internal.hpp"  // pinMesaDrivers, readFramebufferTopDown
 #include "common/framework/cube.hpp"
 #include "common/framework/image.hpp"
 #include "common/framework/resources.hpp"
@@ -118,20 +118,16 @@ void attribute(GLuint index, GLuint buffer) {
     glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, 0, (void*)0);
 }
 
-// The last frame's back buffer, top row first, so a test can check that a loop draws its lesson's picture.
+// The last frame's back buffer, top row first (the contexts' read-back), so a test can check that
+// a loop draws its lesson's picture.
 bool saveScreenshot(const std::string& path, int w, int h) {
-    std::vector<uint8_t> rgba(size_t(w) * size_t(h) * 4), flipped(rgba.size());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadBuffer(GL_BACK);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    for (int y = 0; y < h; ++y)
-        std::copy_n(&rgba[size_t(h - 1 - y) * size_t(w) * 4], size_t(w) * 4, &flipped[size_t(y) * size_t(w) * 4]);
+    std::vector<uint8_t> rgba;
     std::string error;
-    if (!ogl::writePNG(path, ogl::imageFromRGBA(w, h, flipped), error)) {
-        std::fprintf(stderr, "bare_loops: %s\n", error.c_str());
-        return false;
-    }
-    return true;
+    bool ok = ogl::readFramebufferTopDown(0, true, w, h, rgba);
+    if (!ok) error = path + ": cannot read the frame back";
+    else ok = ogl::writePNG(path, ogl::imageFromRGBA(w, h, rgba), error);
+    if (!ok) std::fprintf(stderr, "bare_loops: %s\n", error.c_str());
+    return ok;
 }
 
 double seconds() {
@@ -221,6 +217,18 @@ int main(int argc, char** argv) {
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     }
     GLint MatrixID = programID ? glGetUniformLocation(programID, "MVP") : -1;
+    // The health bar's uniforms, found once as the text does (not each frame: the floor would be slower).
+    GLint TextureID = -1, CameraRightID = -1, CameraUpID = -1, BillboardPosID = -1, BillboardSizeID = -1,
+          LifeLevelID = -1, ViewProjMatrixID = -1;
+    if (billboardProgram) {
+        TextureID = glGetUniformLocation(billboardProgram, "myTextureSampler");
+        CameraRightID = glGetUniformLocation(billboardProgram, "CameraRight_worldspace");
+        CameraUpID = glGetUniformLocation(billboardProgram, "CameraUp_worldspace");
+        BillboardPosID = glGetUniformLocation(billboardProgram, "BillboardPos");
+        BillboardSizeID = glGetUniformLocation(billboardProgram, "BillboardSize");
+        LifeLevelID = glGetUniformLocation(billboardProgram, "LifeLevel");
+        ViewProjMatrixID = glGetUniformLocation(billboardProgram, "VP");
+    }
     glm::mat4 Projection = glm::perspective(glm::radians(45.0f), float(fw) / float(fh), 0.1f, 100.0f);
 
     // Lesson 18's camera: the text's computeMatricesFromInputs (cursor, arrows, its start pose).
@@ -279,13 +287,13 @@ int main(int argc, char** argv) {
             glUseProgram(billboardProgram);
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, Texture);
-            glUniform1i(glGetUniformLocation(billboardProgram, "myTextureSampler"), 0);
-            glUniform3fv(glGetUniformLocation(billboardProgram, "CameraRight_worldspace"), 1, &CameraRight[0]);
-            glUniform3fv(glGetUniformLocation(billboardProgram, "CameraUp_worldspace"), 1, &CameraUp[0]);
-            glUniform3fv(glGetUniformLocation(billboardProgram, "BillboardPos"), 1, &BillboardPos[0]);
-            glUniform2fv(glGetUniformLocation(billboardProgram, "BillboardSize"), 1, &BillboardSize[0]);
-            glUniform1f(glGetUniformLocation(billboardProgram, "LifeLevel"), LifeLevel);
-            glUniformMatrix4fv(glGetUniformLocation(billboardProgram, "VP"), 1, GL_FALSE, &VP[0][0]);
+            glUniform1i(TextureID, 0);
+            glUniform3fv(CameraRightID, 1, &CameraRight[0]);
+            glUniform3fv(CameraUpID, 1, &CameraUp[0]);
+            glUniform3fv(BillboardPosID, 1, &BillboardPos[0]);
+            glUniform2fv(BillboardSizeID, 1, &BillboardSize[0]);
+            glUniform1f(LifeLevelID, LifeLevel);
+            glUniformMatrix4fv(ViewProjMatrixID, 1, GL_FALSE, &VP[0][0]);
             attribute(0, cornerbuffer);
             glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
             glDisableVertexAttribArray(0);
